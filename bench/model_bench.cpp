@@ -64,9 +64,11 @@ void BM_WakeFactor(benchmark::State& state, double speed_kt) {
   const trim::TrimResult r = trimmed(speed_kt, model::WakeActivation::all());
   model::EvaluationDetail d;
   model::evaluate_detail(bo105(), r.x, r.u, r.environment, model::WakeActivation::all(), d);
-  const auto& mesh = bo105().wake.meshes[static_cast<std::size_t>(state.range(0))];
-  for (auto _ : state) benchmark::DoNotOptimize(model::surface_wake_factor(d.wake, mesh, d.tpp));
-  state.counters["triangles"] = static_cast<double>(mesh.triangles.size());
+  const int target = static_cast<int>(state.range(0));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(model::target_wake_factor(d.wake, bo105().wake, target, d.tpp));
+  // Triangles of a mesh target, chords of the tail-rotor disc.
+  state.counters["elements"] = static_cast<double>(model::wake_target_elements(bo105().wake, target));
 }
 BENCHMARK_CAPTURE(BM_WakeFactor, 0kt, 0.0)->DenseRange(0, 4);
 BENCHMARK_CAPTURE(BM_WakeFactor, 40kt, 40.0)->DenseRange(0, 4);

@@ -100,6 +100,17 @@ struct LiftingSurface {
 };
 
 /// A surface mesh for the wake-interference model: triangles in body axes (m).
+/// A compact group of a mesh's triangles with a common bound (model/wake.cpp culls whole
+/// blocks wholly inside or outside the wake before any per-triangle work).
+struct MeshBlock {
+  std::size_t begin = 0, end = 0;  ///< entries [begin, end) of SurfaceMesh::block_order
+  Vec3 centre = Vec3::Zero();      ///< centre of the vertices' bounding box, body axes, m
+  double vertex_radius = 0.0;      ///< largest centre-vertex distance, m
+  Vec3 vertex_half = Vec3::Zero();    ///< half extents of the vertices' box about `centre`, m
+  Vec3 incentre_half = Vec3::Zero();  ///< largest |incentre - centre| per axis, m (the circles' depths)
+  double area = 0.0;               ///< sum of the true triangle areas, m^2
+};
+
 struct SurfaceMesh {
   std::vector<std::array<Vec3, 3>> triangles;
   std::vector<double> areas;  ///< true (3-D) triangle areas, m^2
@@ -113,7 +124,12 @@ struct SurfaceMesh {
   /// outside the wake skip the per-triangle loop with the same result.
   Vec3 box_lo = Vec3::Zero(), box_hi = Vec3::Zero();
   bool has_box = false;
+  /// Spatial blocks of at most kMeshBlockSize triangles (precompute_mesh_bounds: recursive
+  /// median splits of the incentres along the longest axis) and the triangle indices by block.
+  std::vector<MeshBlock> blocks;
+  std::vector<std::size_t> block_order;
 };
+inline constexpr std::size_t kMeshBlockSize = 16;
 
 // Wake-model options (the case's `wake` group); the wake model itself is model/wake.hpp.
 /// Largest number of wake steps (stations = steps + 1) a WakeGeometry holds.
@@ -169,10 +185,25 @@ struct InterferenceOptions {
 
 /// The wake-interference configuration: options and one mesh per wake target (HT, VF, TR, TB,
 /// CW, body axes), plus the point whose depth sets each target's induced velocity.
+/// A disc wake target (the tail rotor) integrated along its iso-depth chords
+/// (model/wake.hpp disc_wake_factor). `chords` = 0: the target uses its triangle mesh instead.
+/// The node tables are filled by precompute_disc_nodes (model/wake.hpp) once at load.
+struct WakeDisc {
+  Vec3 centre_B = Vec3::Zero();       ///< disc centre (the tail-rotor hub), body axes, m
+  Vec3 axis_B = Vec3::UnitY();        ///< unit disc normal, body axes
+  double radius = 0.0;                ///< m
+  int chords = 0;                     ///< number of chords (quadrature cells)
+  std::vector<double> node_cos;       ///< cos(phi_k) at the cell midpoints phi_k = (k + 1/2) pi / N
+  std::vector<double> node_sin;       ///< sin(phi_k)
+  std::vector<double> cell_weight;    ///< exact cell areas: integral of 2 r^2 sin^2(phi) over the cell, m^2
+  std::vector<double> edge_cos;       ///< cos(k pi / N), k = 0..N: the cells' edges
+};
+
 struct WakeConfig {
   WakeOptions options;
   InterferenceOptions interference;
   std::array<SurfaceMesh, kWakeTargetCount> meshes;
+  WakeDisc tail_rotor_disc;  ///< used for the tr target when chords > 0 (meshes[tr] is then unused)
   std::array<Vec3, kWakeTargetCount> reference_B{};
 };
 

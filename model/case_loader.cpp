@@ -184,7 +184,7 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
   Vec3 ht_ref = Vec3::Zero(), vf_ref = Vec3::Zero();
   double ixx = 1, iyy = 1, izz = 1, ixz = 0;
   double wake_max_edge = 0.15;
-  int disc_segments = 36, disc_rings = 4, disc_strips = 0;
+  int disc_segments = 36, disc_rings = 4, disc_strips = 0, disc_chords = 0;
   std::array<std::vector<Vec3>, kWakeTargetCount> outlines;
   std::array<std::string, kWakeTargetCount> outline_path;
   std::array<std::array<int, 2>, kWakeTargetCount> divisions{};
@@ -349,7 +349,17 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
       wake_max_edge = o.number("mesh_max_edge_m", R::between(0.01, 10.0));
       {
         auto d = o.object("tail_rotor_disc");
-        if (d.has("strips")) {
+        // Alternatives: the chord integral, a strip mesh, or a polar mesh.
+        const int given = (d.has("chords") ? 1 : 0) + (d.has("strips") ? 1 : 0) +
+                          (d.has("segments") || d.has("rings") ? 1 : 0);
+        if (given > 1) {
+          reader.error(o.path("tail_rotor_disc"), "",
+                       "give one of chords, strips, or segments and rings (they are alternatives)");
+          (void)d.keys();  // one error for the conflict, not "unknown key" for the losers
+        }
+        if (d.has("chords")) {
+          disc_chords = d.integer("chords", 2, 2000);
+        } else if (d.has("strips")) {
           disc_strips = d.integer("strips", 2, 2000);
         } else {
           disc_segments = d.integer("segments", 8, 720);
@@ -491,8 +501,9 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
       const auto ts = static_cast<std::size_t>(t);
       // Tail-rotor disc in horizontal (body z) strips: its depth below the TPP varies along z.
       MeshResult m = t == static_cast<int>(WakeTarget::tr)
-                         ? (disc_strips > 0 ? disc_strip_mesh(ac.tail_rotor.hub_B, ac.tail_rotor.R_HB.row(2).transpose(),
-                                                              Vec3(0.0, 0.0, 1.0), ac.tail_rotor.radius, disc_strips)
+                         ? (disc_strips > 0 || disc_chords > 0 ? disc_strip_mesh(ac.tail_rotor.hub_B, ac.tail_rotor.R_HB.row(2).transpose(),
+                                                              Vec3(0.0, 0.0, 1.0), ac.tail_rotor.radius,
+                                                              disc_strips > 0 ? disc_strips : disc_chords)
                                             : rotor_disc_mesh(ac.tail_rotor, disc_segments, disc_rings))
                          : divisions[ts][0] > 0
                                ? mesh_from_quad({outlines[ts][0], outlines[ts][1], outlines[ts][2], outlines[ts][3]},
@@ -503,6 +514,16 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
       for (const auto& e : m.errors) mesh_errors.push_back(path + ": " + where + ": " + e);
       ac.wake.meshes[ts] = std::move(m.mesh);
       precompute_mesh_bounds(ac.wake.meshes[ts]);
+    }
+    // With `chords` the tail rotor's factor is the exact-per-chord disc integral; the strip
+    // mesh with as many strips stays as its polygonal outline (validation, bounds).
+    if (disc_chords > 0) {
+      WakeDisc& disc = ac.wake.tail_rotor_disc;
+      disc.centre_B = ac.tail_rotor.hub_B;
+      disc.axis_B = ac.tail_rotor.R_HB.row(2).transpose().normalized();
+      disc.radius = ac.tail_rotor.radius;
+      disc.chords = disc_chords;
+      precompute_disc_nodes(disc);
     }
     if (!mesh_errors.empty()) throw InputError(mesh_errors);
     ac.wake.reference_B = {ac.surfaces[0].ref_B, ac.surfaces[1].ref_B, ac.tail_rotor.hub_B,
@@ -550,6 +571,8 @@ Aircraft mirrored(const Aircraft& in) {
     precompute_mesh_bounds(mesh);
     ac.wake.reference_B[static_cast<std::size_t>(t)] = S * in.wake.reference_B[static_cast<std::size_t>(t)];
   }
+  ac.wake.tail_rotor_disc.centre_B = S * in.wake.tail_rotor_disc.centre_B;
+  ac.wake.tail_rotor_disc.axis_B = S * in.wake.tail_rotor_disc.axis_B;
   return ac;
 }
 

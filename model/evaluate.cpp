@@ -183,11 +183,14 @@ Evaluation evaluate_impl(const Aircraft& ac, const State& x, const Controls& u, 
   if (any_active || detail != nullptr) {
     const WakeFrame frame = wake_frame(mr, flap, x[sx::lambda0], v_air_B, omega_B);
     const TppTransform& tpp = frame.tpp;
-    WakeGeometry local_wake;
+    // Per-thread scratch: a WakeGeometry is ~25 kB of fixed storage, and constructing two per
+    // call zeroed 50 kB (a memset that was 2 % of a wake-on evaluation). build_wake overwrites
+    // every field it reads back (count, step, the valid stations).
+    thread_local WakeGeometry local_wake;
+    thread_local WakeGeometry delayed_wake;
     WakeGeometry& current_wake = detail != nullptr ? detail->wake : local_wake;
     build_wake(frame.flow, ac.wake.options, current_wake);
     // With a transport delay each target sees the wake of its own (delayed) inflow.
-    WakeGeometry delayed_wake;
     for (int t = 0; t < kWakeTargetCount; ++t) {
       const auto ts = static_cast<std::size_t>(t);
       const Component comp = kWakeTargetComponent[ts];
@@ -204,7 +207,7 @@ Evaluation evaluate_impl(const Aircraft& ac, const State& x, const Controls& u, 
       const WakeGeometry& wake = *wake_ptr;
       std::span<WakeTriangleDetail> tri;
       if (detail != nullptr) {
-        detail->triangles[ts].resize(ac.wake.meshes[ts].triangles.size());
+        detail->triangles[ts].resize(wake_target_elements(ac.wake, t));
         tri = detail->triangles[ts];
       }
       const Vec3 p_T = tpp.R_TB * (ac.wake.reference_B[ts] - tpp.hub_B);
@@ -212,17 +215,17 @@ Evaluation evaluate_impl(const Aircraft& ac, const State& x, const Controls& u, 
       Vec3 induced_T = Vec3::Zero();
       switch (ac.wake.interference.model) {
         case InterferenceModel::paper:
-          f = surface_wake_factor(wake, ac.wake.meshes[ts], tpp, tri);
+          f = target_wake_factor(wake, ac.wake, t, tpp, tri);
           induced_T = wake.induced_velocity_T(p_T);
           break;
         case InterferenceModel::immersed:
           // evaluate_detail still shows the paper's per-triangle geometry; the factor is 1.
-          if (detail != nullptr) (void)surface_wake_factor(wake, ac.wake.meshes[ts], tpp, tri);
+          if (detail != nullptr) (void)target_wake_factor(wake, ac.wake, t, tpp, tri);
           f = 1.0;
           induced_T = Vec3(0.0, 0.0, -2.0 * flow.v_i0);
           break;
         case InterferenceModel::helisim:
-          if (detail != nullptr) (void)surface_wake_factor(wake, ac.wake.meshes[ts], tpp, tri);
+          if (detail != nullptr) (void)target_wake_factor(wake, ac.wake, t, tpp, tri);
           if (static_cast<WakeTarget>(t) == WakeTarget::ht) {
             const double k = helisim_downwash_ratio(flow, p_T, ac.wake.interference.helisim_downwash_ratio);
             f = k > 0.0 ? 1.0 : 0.0;

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
+#include <utility>
+#include <vector>
 
 namespace heliwake::model {
 namespace {
@@ -306,6 +309,56 @@ void precompute_mesh_bounds(SurfaceMesh& mesh) {
   mesh.box_lo = lo;
   mesh.box_hi = hi;
   mesh.has_box = true;
+  // Spatial blocks: split the incentres at the median of their longest axis until a block has
+  // at most kMeshBlockSize triangles (ties broken by index: deterministic on every platform).
+  mesh.blocks.clear();
+  mesh.block_order.resize(mesh.triangles.size());
+  for (std::size_t i = 0; i < mesh.block_order.size(); ++i) mesh.block_order[i] = i;
+  const auto area_of = [&](std::size_t i) {
+    return mesh.areas.size() == mesh.triangles.size() ? mesh.areas[i] : geometry::triangle_area(mesh.triangles[i]);
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> pending{{0, mesh.block_order.size()}};
+  while (!pending.empty()) {
+    const auto [begin, end] = pending.back();
+    pending.pop_back();
+    Vec3 ilo = mesh.incentres[mesh.block_order[begin]], ihi = ilo;
+    for (std::size_t k = begin; k < end; ++k) {
+      ilo = ilo.cwiseMin(mesh.incentres[mesh.block_order[k]]);
+      ihi = ihi.cwiseMax(mesh.incentres[mesh.block_order[k]]);
+    }
+    if (end - begin > kMeshBlockSize) {
+      Eigen::Index axis = 0;
+      (ihi - ilo).maxCoeff(&axis);
+      std::sort(mesh.block_order.begin() + static_cast<std::ptrdiff_t>(begin),
+                mesh.block_order.begin() + static_cast<std::ptrdiff_t>(end), [&](std::size_t x, std::size_t y) {
+                  const double cx = mesh.incentres[x][axis], cy = mesh.incentres[y][axis];
+                  return cx < cy || (cx == cy && x < y);
+                });
+      const std::size_t mid = begin + (end - begin) / 2;
+      pending.emplace_back(mid, end);
+      pending.emplace_back(begin, mid);
+      continue;
+    }
+    MeshBlock block;
+    block.begin = begin;
+    block.end = end;
+    Vec3 blo = mesh.triangles[mesh.block_order[begin]][0], bhi = blo;
+    for (std::size_t k = begin; k < end; ++k)
+      for (const auto& v : mesh.triangles[mesh.block_order[k]]) {
+        blo = blo.cwiseMin(v);
+        bhi = bhi.cwiseMax(v);
+      }
+    block.centre = 0.5 * (blo + bhi);
+    block.vertex_half = 0.5 * (bhi - blo);
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::size_t i = mesh.block_order[k];
+      for (const auto& v : mesh.triangles[i])
+        block.vertex_radius = std::max(block.vertex_radius, (v - block.centre).norm());
+      block.incentre_half = block.incentre_half.cwiseMax((mesh.incentres[i] - block.centre).cwiseAbs());
+      block.area += area_of(i);
+    }
+    mesh.blocks.push_back(block);
+  }
 }
 
 namespace {
@@ -373,6 +426,119 @@ int sphere_verdict_impl(const WakeGeometry& wake, const Vec3& c_T, double rb, do
 }
 }  // namespace
 
+void precompute_disc_nodes(WakeDisc& disc) {
+  const auto n = static_cast<std::size_t>(std::max(disc.chords, 0));
+  disc.node_cos.resize(n);
+  disc.node_sin.resize(n);
+  disc.cell_weight.resize(n);
+  disc.edge_cos.resize(n + 1);
+  const double r2 = disc.radius * disc.radius;
+  const double dphi = std::numbers::pi / static_cast<double>(n);
+  // Cell k spans [k, k + 1] dphi; its area is r^2 [phi - sin(2 phi) / 2] over the cell.
+  const auto area_to = [&](double phi) { return r2 * (phi - 0.5 * std::sin(2.0 * phi)); };
+  for (std::size_t k = 0; k < n; ++k) {
+    const double phi = (static_cast<double>(k) + 0.5) * dphi;
+    disc.node_cos[k] = std::cos(phi);
+    disc.node_sin[k] = std::sin(phi);
+    disc.cell_weight[k] = area_to(static_cast<double>(k + 1) * dphi) - area_to(static_cast<double>(k) * dphi);
+  }
+  for (std::size_t k = 0; k <= n; ++k) disc.edge_cos[k] = std::cos(static_cast<double>(k) * dphi);
+}
+
+double disc_wake_factor(const WakeGeometry& wake, const WakeDisc& disc, const TppTransform& body_to_tpp,
+                        std::span<WakeTriangleDetail> detail) noexcept {
+  const std::size_t n = disc.cell_weight.size();
+  if (n == 0 || disc.edge_cos.size() != n + 1 || !(disc.radius > 0.0)) return 0.0;
+  const double r = disc.radius;
+  const Vec3 h = body_to_tpp.to_tpp(disc.centre_B);
+  const Vec3 a = (body_to_tpp.R_TB * disc.axis_B).normalized();
+  // Direction of steepest descent in the disc plane: g = -z_T + a_z a (|g|^2 = 1 - a_z^2). A disc
+  // parallel to the TPP has one depth everywhere; any in-plane direction serves.
+  Vec3 g(a.z() * a.x(), a.z() * a.y(), -1.0 + a.z() * a.z());
+  double slope = g.norm();  // d(depth)/ds along s_hat
+  if (!(slope > 1e-12)) {
+    g = Vec3::UnitX() - a.x() * a;
+    if (!(g.norm() > 1e-6)) g = Vec3::UnitY() - a.y() * a;
+    slope = 0.0;
+  }
+  const Vec3 s_hat = g.normalized();
+  const Eigen::Vector2d t_xy = a.cross(s_hat).head<2>().normalized();  // chord direction, level in the TPP
+  const double depth_h = -h.z();
+
+  // Whole-disc verdict (its bounding sphere): no chord loop when all of it is inside or outside.
+  if (detail.empty()) {
+    const int verdict = sphere_verdict_impl(wake, h, r, r * slope);
+    if (verdict != 0) return verdict > 0 ? 1.0 : 0.0;
+  }
+  // Chords at s >= s_cross lie below the TPP (depth = depth_h + s slope >= 0).
+  const double s_cross = slope > 0.0 ? -depth_h / slope : (depth_h >= 0.0 ? -2.0 * r : 2.0 * r);
+  const double dphi = std::numbers::pi / static_cast<double>(n);
+  const double r2 = r * r;
+  double weighted = 0.0, total = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double w_cell = disc.cell_weight[k];
+    total += w_cell;
+    // s runs from -r to r with phi: s = -r cos(phi).
+    const double s_lo = -r * disc.edge_cos[k];
+    const double s_hi = -r * disc.edge_cos[k + 1];
+    double cos_m = disc.node_cos[k], sin_m = disc.node_sin[k], weight = w_cell;
+    if (s_hi <= s_cross) {
+      weight = 0.0;  // wholly above the TPP
+    } else if (s_lo < s_cross) {
+      // The TPP crosses this cell: keep its part below the plane, valued at that part's midpoint.
+      const double phi_a = std::acos(std::clamp(-s_cross / r, -1.0, 1.0));
+      const double phi_b = static_cast<double>(k + 1) * dphi;
+      const auto area_to = [&](double phi) { return r2 * (phi - 0.5 * std::sin(2.0 * phi)); };
+      weight = area_to(phi_b) - area_to(phi_a);
+      const double phi_m = 0.5 * (phi_a + phi_b);
+      cos_m = std::cos(phi_m);
+      sin_m = std::sin(phi_m);
+    }
+    const double s = -r * cos_m, half = r * sin_m;
+    const Vec3 p = h + s * s_hat;
+    const double depth = -p.z();
+    double fraction = 0.0;
+    geometry::Circle circle{};
+    if (weight > 0.0) {
+      circle = wake.circle_at(depth > 0.0 ? depth : 0.0);
+      // Chord p + t t_xy, |t| <= half, against |x - c| < R: inside for |t - t_c| < delta.
+      const Eigen::Vector2d q = p.head<2>() - circle.centre;
+      const double t_c = -t_xy.dot(q);
+      const double delta2 = circle.radius * circle.radius - (q.squaredNorm() - t_c * t_c);
+      if (circle.radius > 0.0 && delta2 > 0.0) {
+        const double delta = std::sqrt(delta2);
+        const double len = std::min(half, t_c + delta) - std::max(-half, t_c - delta);
+        if (len > 0.0 && half > 0.0) fraction = std::min(1.0, len / (2.0 * half));
+      }
+      weighted += fraction * weight;
+    }
+    if (k < detail.size()) {
+      WakeTriangleDetail& out = detail[k];
+      const Eigen::Vector2d e0 = p.head<2>() - half * t_xy, e1 = p.head<2>() + half * t_xy;
+      out.vertices_xy = {e0, e1, e1};
+      out.depth = depth;
+      out.circle = circle;
+      out.area = w_cell;
+      out.factor = w_cell > 0.0 ? fraction * weight / w_cell : 0.0;
+      out.edge_on = true;
+    }
+  }
+  return total > 0.0 ? std::clamp(weighted / total, 0.0, 1.0) : 0.0;
+}
+
+double target_wake_factor(const WakeGeometry& wake, const WakeConfig& config, int target,
+                          const TppTransform& body_to_tpp, std::span<WakeTriangleDetail> detail) noexcept {
+  if (target == static_cast<int>(WakeTarget::tr) && config.tail_rotor_disc.chords > 0)
+    return disc_wake_factor(wake, config.tail_rotor_disc, body_to_tpp, detail);
+  return surface_wake_factor(wake, config.meshes[static_cast<std::size_t>(target)], body_to_tpp, detail);
+}
+
+std::size_t wake_target_elements(const WakeConfig& config, int target) noexcept {
+  if (target == static_cast<int>(WakeTarget::tr) && config.tail_rotor_disc.chords > 0)
+    return config.tail_rotor_disc.cell_weight.size();
+  return config.meshes[static_cast<std::size_t>(target)].triangles.size();
+}
+
 double surface_wake_factor(const WakeGeometry& wake, const SurfaceMesh& mesh,
                            const TppTransform& body_to_tpp,
                            std::span<WakeTriangleDetail> detail) noexcept {
@@ -385,11 +551,14 @@ double surface_wake_factor(const WakeGeometry& wake, const SurfaceMesh& mesh,
   if (verdict != 0 && detail.empty()) return verdict > 0 ? 1.0 : 0.0;
   double weighted = 0.0;
   double total = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
+  // One triangle; `forced` (+1 / -1) is a block's verdict: the fraction is known (1 / 0), the
+  // detail row is still filled, and the block adds its area sum instead of the triangle's.
+  const auto triangle = [&](std::size_t i, int forced) {
     const std::array<Vec3, 3>& tri_B = mesh.triangles[i];
     double fraction = 0.0;
     bool edge_on = false;
-    bool culled = false;
+    bool culled = forced != 0;
+    if (forced > 0) fraction = 1.0;
     double depth = 0.0;
     geometry::Circle circle{};
     if (have_bounds) {
@@ -404,7 +573,8 @@ double surface_wake_factor(const WakeGeometry& wake, const SurfaceMesh& mesh,
       const double rb = mesh.bound_radii[i];
       const double dist2 = (c_T.head<2>() - circle.centre).squaredNorm();
       const double inner = circle.radius - rb, outer = circle.radius + rb;
-      if (circle.radius > 0.0 && depth - rb > 0.0 && inner > 0.0 && dist2 < inner * inner) {
+      if (culled) {
+      } else if (circle.radius > 0.0 && depth - rb > 0.0 && inner > 0.0 && dist2 < inner * inner) {
         fraction = 1.0;
         culled = true;
       } else if (dist2 > outer * outer) {
@@ -426,8 +596,10 @@ double surface_wake_factor(const WakeGeometry& wake, const SurfaceMesh& mesh,
       edge_on = pf.edge_on;
     }
     const double area = have_areas ? mesh.areas[i] : geometry::triangle_area(tri_B);
-    weighted += fraction * area;
-    total += area;
+    if (forced == 0) {
+      weighted += fraction * area;
+      total += area;
+    }
     if (i < detail.size()) {
       WakeTriangleDetail& out = detail[i];
       for (std::size_t v = 0; v < 3; ++v) out.vertices_xy[v] = tri_T[v].head<2>();
@@ -436,6 +608,32 @@ double surface_wake_factor(const WakeGeometry& wake, const SurfaceMesh& mesh,
       out.area = area;
       out.factor = fraction;
       out.edge_on = edge_on;
+    }
+  };
+
+  const bool use_blocks = have_bounds && have_areas && !mesh.blocks.empty() &&
+                          mesh.block_order.size() == n && wake.count >= 2;
+  if (!use_blocks) {
+    for (std::size_t i = 0; i < n; ++i) triangle(i, 0);
+  } else {
+    // Block culling: a block's triangles see circles at their incentres' depths, which lie
+    // within the block's incentre box projected on the TPP normal; its vertices lie within
+    // vertex_radius of the block centre. The interval bound of sphere_verdict_impl (centre on
+    // the segment between station centres, radius between theirs) over that depth range then
+    // decides the whole block: +1 (every vertex inside its triangle's circle and, by the vertex
+    // box, below the TPP: every fraction is 1), -1 (every fraction 0), 0 (per triangle).
+    const Vec3 n_B = body_to_tpp.R_TB.row(2).transpose().cwiseAbs();
+    for (const MeshBlock& block : mesh.blocks) {
+      const Vec3 c_T = body_to_tpp.to_tpp(block.centre);
+      const double depth_inc = n_B.dot(block.incentre_half), depth_vert = n_B.dot(block.vertex_half);
+      int bv = sphere_verdict_impl(wake, c_T, block.vertex_radius, depth_inc);
+      if (bv > 0 && !(-c_T.z() - depth_vert > 0.0)) bv = 0;
+      if (bv != 0) {
+        weighted += bv > 0 ? block.area : 0.0;
+        total += block.area;
+        if (detail.empty()) continue;
+      }
+      for (std::size_t k = block.begin; k < block.end; ++k) triangle(mesh.block_order[k], bv);
     }
   }
   if (verdict != 0) return verdict > 0 ? 1.0 : 0.0;

@@ -196,6 +196,30 @@ struct TppTransform {
   Vec3 to_tpp(const Vec3& p_B) const noexcept { return R_TB * (p_B - hub_B); }
 };
 
+/// Fills WakeDisc's node tables for its `chords` and `radius` (call once after setting them).
+void precompute_disc_nodes(WakeDisc& disc);
+
+/// Influence factor in [0, 1] of a disc target (the tail rotor), the fraction of the disc's area
+/// inside the wake. The disc is cut into chords normal to the in-plane direction of steepest
+/// descent below the TPP, so every chord lies at one depth and sees one wake circle; the length
+/// of a chord inside its circle is exact (one square root), and the chords are integrated across
+/// the disc in the angle phi (s = -r cos phi, chord half-length r sin phi), midpoint values times
+/// exact cell areas. The cell that the TPP plane crosses counts only its part below the plane
+/// (the chords above it are outside the wake), so the factor is continuous as the disc crosses
+/// the plane. If `detail` is non-empty, entry k receives chord k as an edge-on "triangle"
+/// (vertices: the chord's ends, the last repeated), with its cell area and the fraction that,
+/// weighted by the areas, sums to the factor. Allocation-free.
+double disc_wake_factor(const WakeGeometry& wake, const WakeDisc& disc, const TppTransform& body_to_tpp,
+                        std::span<WakeTriangleDetail> detail = {}) noexcept;
+
+/// Influence factor of wake target t: the disc integral for a disc target (chords > 0), the
+/// triangle mesh otherwise; `detail` as there (size it with wake_target_elements).
+double target_wake_factor(const WakeGeometry& wake, const WakeConfig& config, int target,
+                          const TppTransform& body_to_tpp,
+                          std::span<WakeTriangleDetail> detail = {}) noexcept;
+/// Number of detail entries of target t (chords or triangles).
+std::size_t wake_target_elements(const WakeConfig& config, int target) noexcept;
+
 /// Influence factor in [0, 1] of a surface mesh (body axes) in the wake: sum f_i A_i / sum A_i
 /// with true areas A_i (mesh.areas; computed if the sizes disagree). 0 for an empty mesh.
 /// If `detail` is non-empty, entry i (i < detail.size()) receives triangle i's data; pass an

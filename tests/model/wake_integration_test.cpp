@@ -80,12 +80,11 @@ TEST(WakeIntegration, DetailPathGivesTheSameDerivative) {
   for (int i = 0; i < kStateCount; ++i) EXPECT_EQ(a.x_dot[i], b.x_dot[i]) << kStateTable[i].name;
   EXPECT_EQ(detail.wake.count, bo105().wake.options.steps + 1);
   for (int t = 0; t < kWakeTargetCount; ++t)
-    EXPECT_EQ(detail.triangles[static_cast<std::size_t>(t)].size(),
-              bo105().wake.meshes[static_cast<std::size_t>(t)].triangles.size());
+    EXPECT_EQ(detail.triangles[static_cast<std::size_t>(t)].size(), wake_target_elements(bo105().wake, t));
 }
 
 TEST(Evaluate, NoHeapAllocationOnTheHotPath) {
-  // evaluate() with every wake target active must not allocate (fixed-size types, stack wake).
+  // evaluate() with every wake target active must not allocate (fixed-size types, per-thread wake scratch).
   const OperatingPoint pt = low_speed_point();
   const Aircraft& ac = bo105();
   (void)evaluate(ac, pt.x, pt.u, pt.environment, WakeActivation::all());  // warm-up

@@ -260,7 +260,7 @@ std::vector<Case> cases() {
                "column 1: syntax error while parsing value - invalid literal; last read: '\x7F'\n",
                2, file("case.json", std::string("\x7f" "ELF\x02\x01\x01", 7))});
   c.push_back({"CaseTruncated", check(), "error: {dir}/case.json: invalid JSON: [json.exception.parse_error.101] parse error at line 158, "
-               "column 2: syntax error while parsing object key - unexpected end of input; expected string literal\n", 2, [](const fs::path& d) {
+               "column 7: syntax error while parsing object key - unexpected end of input; expected string literal\n", 2, [](const fs::path& d) {
                  const std::string text = slurp(kCase);
                  write_text(d / "case.json", text.substr(0, text.size() / 2));
                }});
@@ -306,9 +306,16 @@ std::vector<Case> cases() {
   c.push_back({"QuadratureAzimuthHuge", check(),
                "error: {dir}/case.json: main_rotor.quadrature.azimuth_points = 100000000: must be an integer in [8, 720]\n",
                2, edited_case([](json& j) { j["main_rotor"]["quadrature"]["azimuth_points"] = 100000000; })});
+  c.push_back({"DiscChords1e308", check(),
+               "error: {dir}/case.json: wake.tail_rotor_disc.chords = 1e+308: must be an integer\n", 2,
+               edited_case([](json& j) { j["wake"]["tail_rotor_disc"]["chords"] = 1e308; })});
   c.push_back({"DiscStrips1e308", check(),
                "error: {dir}/case.json: wake.tail_rotor_disc.strips = 1e+308: must be an integer\n", 2,
-               edited_case([](json& j) { j["wake"]["tail_rotor_disc"]["strips"] = 1e308; })});
+               edited_case([](json& j) { j["wake"]["tail_rotor_disc"] = json{{"strips", 1e308}}; })});
+  c.push_back({"DiscChordsAndStrips", check(),
+               "error: {dir}/case.json: wake.tail_rotor_disc: give one of chords, strips, or segments and rings "
+               "(they are alternatives)\n", 2,
+               edited_case([](json& j) { j["wake"]["tail_rotor_disc"]["strips"] = 128; })});
   c.push_back({"WakeSteps1e308", check(), "error: {dir}/case.json: wake.steps = 1e+308: must be an integer\n", 2,
                edited_case([](json& j) { j["wake"]["steps"] = 1e308; })});
   c.push_back({"MeshEdgeTooFineForAHugeOutline", check(), "error: {dir}/case.json: wake.surfaces.cowlings.outline_m: density: max_edge = 0.15 m gives "
