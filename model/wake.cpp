@@ -312,6 +312,14 @@ void precompute_mesh_bounds(SurfaceMesh& mesh) {
   // Spatial blocks: split the incentres at the median of their longest axis until a block has
   // at most kMeshBlockSize triangles (ties broken by index: deterministic on every platform).
   mesh.blocks.clear();
+  mesh.block_order.clear();
+  // A mesh with non-finite vertices is a load error (validate_mesh); build no blocks for it (the
+  // median sort needs a total order), so the per-triangle path is used if it is ever evaluated.
+  for (const Vec3& c : mesh.incentres)
+    if (!c.allFinite()) return;
+  for (const auto& t : mesh.triangles)
+    for (const auto& v : t)
+      if (!v.allFinite()) return;
   mesh.block_order.resize(mesh.triangles.size());
   for (std::size_t i = 0; i < mesh.block_order.size(); ++i) mesh.block_order[i] = i;
   const auto area_of = [&](std::size_t i) {

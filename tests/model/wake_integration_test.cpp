@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <thread>
 
 #include <string>
@@ -81,6 +82,47 @@ TEST(WakeIntegration, DetailPathGivesTheSameDerivative) {
   EXPECT_EQ(detail.wake.count, bo105().wake.options.steps + 1);
   for (int t = 0; t < kWakeTargetCount; ++t)
     EXPECT_EQ(detail.triangles[static_cast<std::size_t>(t)].size(), wake_target_elements(bo105().wake, t));
+}
+
+// Block culling decides whole blocks of triangles; it must give the per-triangle factor (to
+// rounding: the sums are grouped differently) at states that sweep each surface through the
+// wake boundary, and the detail rows must be those of the per-triangle path.
+TEST(WakeIntegration, BlockCullingGivesThePerTriangleFactors) {
+  const Aircraft& ac = bo105();
+  Aircraft plain = ac;
+  for (auto& mesh : plain.wake.meshes) {
+    mesh.blocks.clear();
+    mesh.block_order.clear();
+  }
+  OperatingPoint pt = low_speed_point();
+  int decided = 0;
+  for (double u : {-3.0, 0.0, 2.0, 5.0, 8.0, 12.0, 20.0, 30.0}) {
+    for (double v : {-4.0, 0.0, 3.0}) {
+      pt.x[sx::u] = u;
+      pt.x[sx::v] = v;
+      EvaluationDetail with_blocks, without;
+      (void)evaluate_detail(ac, pt.x, pt.u, pt.environment, WakeActivation::all(), with_blocks);
+      (void)evaluate_detail(plain, pt.x, pt.u, pt.environment, WakeActivation::all(), without);
+      for (int t = 0; t < kWakeTargetCount; ++t) {
+        const auto ts = static_cast<std::size_t>(t);
+        EXPECT_NEAR(with_blocks.factor[ts], without.factor[ts], 1e-14) << "u " << u << " v " << v << " target " << t;
+        ASSERT_EQ(with_blocks.triangles[ts].size(), without.triangles[ts].size());
+        for (std::size_t i = 0; i < with_blocks.triangles[ts].size(); ++i)
+          EXPECT_EQ(with_blocks.triangles[ts][i].factor, without.triangles[ts][i].factor);
+        decided += with_blocks.factor[ts] > 0.0 && with_blocks.factor[ts] < 1.0 ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(decided, 10);  // the sweep really cuts surfaces (not only whole-surface verdicts)
+}
+
+TEST(WakeIntegration, MeshWithANonFiniteVertexGetsNoBlocks) {
+  SurfaceMesh mesh;
+  mesh.triangles = {{Vec3(0.0, 0.0, 0.0), Vec3(1.0, 0.0, 0.0), Vec3(0.0, 1.0, 0.0)},
+                    {Vec3(0.0, 0.0, 0.0), Vec3(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0), Vec3(0.0, 1.0, 0.0)}};
+  precompute_mesh_bounds(mesh);  // must not sort NaNs (undefined behaviour in std::sort)
+  EXPECT_TRUE(mesh.blocks.empty());
+  EXPECT_TRUE(mesh.block_order.empty());
 }
 
 TEST(Evaluate, NoHeapAllocationOnTheHotPath) {
