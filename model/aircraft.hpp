@@ -99,7 +99,6 @@ struct LiftingSurface {
   AirfoilTable airfoil;
 };
 
-/// A surface mesh for the wake-interference model: triangles in body axes (m).
 /// A compact group of a mesh's triangles with a common bound (model/wake.cpp culls whole
 /// blocks wholly inside or outside the wake before any per-triangle work).
 struct MeshBlock {
@@ -111,6 +110,9 @@ struct MeshBlock {
   double area = 0.0;               ///< sum of the true triangle areas, m^2
 };
 
+inline constexpr std::size_t kMeshBlockSize = 16;
+
+/// A surface mesh for the wake-interference model: triangles in body axes (m).
 struct SurfaceMesh {
   std::vector<std::array<Vec3, 3>> triangles;
   std::vector<double> areas;  ///< true (3-D) triangle areas, m^2
@@ -129,7 +131,7 @@ struct SurfaceMesh {
   std::vector<MeshBlock> blocks;
   std::vector<std::size_t> block_order;
 };
-inline constexpr std::size_t kMeshBlockSize = 16;
+
 
 // Wake-model options (the case's `wake` group); the wake model itself is model/wake.hpp.
 /// Largest number of wake steps (stations = steps + 1) a WakeGeometry holds.
@@ -183,8 +185,6 @@ struct InterferenceOptions {
   bool transport_delay = false;
 };
 
-/// The wake-interference configuration: options and one mesh per wake target (HT, VF, TR, TB,
-/// CW, body axes), plus the point whose depth sets each target's induced velocity.
 /// A disc wake target (the tail rotor) integrated along its iso-depth chords
 /// (model/wake.hpp disc_wake_factor). `chords` = 0: the target uses its triangle mesh instead.
 /// The node tables are filled by precompute_disc_nodes (model/wake.hpp) once at load.
@@ -199,6 +199,8 @@ struct WakeDisc {
   std::vector<double> edge_cos;       ///< cos(k pi / N), k = 0..N: the cells' edges
 };
 
+/// The wake-interference configuration: options and one mesh per wake target (HT, VF, TR, TB,
+/// CW, body axes), plus the point whose depth sets each target's induced velocity.
 struct WakeConfig {
   WakeOptions options;
   InterferenceOptions interference;

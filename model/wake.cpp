@@ -434,6 +434,12 @@ int sphere_verdict_impl(const WakeGeometry& wake, const Vec3& c_T, double rb, do
 }
 }  // namespace
 
+namespace {
+// Area of the part of a disc (radius^2 = r2) with phi' <= phi, s = -r cos(phi'): the integral of
+// 2 r^2 sin^2 over [0, phi].
+double disc_area_to(double r2, double phi) noexcept { return r2 * (phi - 0.5 * std::sin(2.0 * phi)); }
+}  // namespace
+
 void precompute_disc_nodes(WakeDisc& disc) {
   const auto n = static_cast<std::size_t>(std::max(disc.chords, 0));
   disc.node_cos.resize(n);
@@ -442,13 +448,13 @@ void precompute_disc_nodes(WakeDisc& disc) {
   disc.edge_cos.resize(n + 1);
   const double r2 = disc.radius * disc.radius;
   const double dphi = std::numbers::pi / static_cast<double>(n);
-  // Cell k spans [k, k + 1] dphi; its area is r^2 [phi - sin(2 phi) / 2] over the cell.
-  const auto area_to = [&](double phi) { return r2 * (phi - 0.5 * std::sin(2.0 * phi)); };
+  // Cell k spans [k, k + 1] dphi.
   for (std::size_t k = 0; k < n; ++k) {
     const double phi = (static_cast<double>(k) + 0.5) * dphi;
     disc.node_cos[k] = std::cos(phi);
     disc.node_sin[k] = std::sin(phi);
-    disc.cell_weight[k] = area_to(static_cast<double>(k + 1) * dphi) - area_to(static_cast<double>(k) * dphi);
+    disc.cell_weight[k] =
+        disc_area_to(r2, static_cast<double>(k + 1) * dphi) - disc_area_to(r2, static_cast<double>(k) * dphi);
   }
   for (std::size_t k = 0; k <= n; ++k) disc.edge_cos[k] = std::cos(static_cast<double>(k) * dphi);
 }
@@ -496,8 +502,7 @@ double disc_wake_factor(const WakeGeometry& wake, const WakeDisc& disc, const Tp
       // The TPP crosses this cell: keep its part below the plane, valued at that part's midpoint.
       const double phi_a = std::acos(std::clamp(-s_cross / r, -1.0, 1.0));
       const double phi_b = static_cast<double>(k + 1) * dphi;
-      const auto area_to = [&](double phi) { return r2 * (phi - 0.5 * std::sin(2.0 * phi)); };
-      weight = area_to(phi_b) - area_to(phi_a);
+      weight = disc_area_to(r2, phi_b) - disc_area_to(r2, phi_a);
       const double phi_m = 0.5 * (phi_a + phi_b);
       cos_m = std::cos(phi_m);
       sin_m = std::sin(phi_m);
@@ -581,11 +586,10 @@ double surface_wake_factor(const WakeGeometry& wake, const SurfaceMesh& mesh,
       const double rb = mesh.bound_radii[i];
       const double dist2 = (c_T.head<2>() - circle.centre).squaredNorm();
       const double inner = circle.radius - rb, outer = circle.radius + rb;
-      if (culled) {
-      } else if (circle.radius > 0.0 && depth - rb > 0.0 && inner > 0.0 && dist2 < inner * inner) {
+      if (!culled && circle.radius > 0.0 && depth - rb > 0.0 && inner > 0.0 && dist2 < inner * inner) {
         fraction = 1.0;
         culled = true;
-      } else if (dist2 > outer * outer) {
+      } else if (!culled && dist2 > outer * outer) {
         fraction = 0.0;
         culled = true;
       }
