@@ -1,6 +1,7 @@
 #include "reports/pool.hpp"
 
 #include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,9 +9,12 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <map>
+#include <mutex>
 #include <numeric>
 #include <string>
+#include <thread>
 
 namespace heliwake::reports {
 
@@ -26,25 +30,26 @@ int exit_status(int status) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-[[noreturn]] void exec_program(const PoolTask& t) {
-  if (!t.working_dir.empty() && chdir(t.working_dir.c_str()) != 0) _exit(126);
-  const int null = open("/dev/null", O_WRONLY);
-  if (null >= 0) {
-    dup2(null, STDOUT_FILENO);
-    dup2(null, STDERR_FILENO);
-  }
+/// Starts a program task in a child with posix_spawnp (no copy of this process's page tables,
+/// unlike fork: the parent holds the study's data; and safe beside the C++-task thread);
+/// stdout/stderr go to /dev/null. Returns -1 with `status` set if it cannot be started: 126
+/// if the working directory is missing, 127 otherwise (the program is not found).
+pid_t spawn(const PoolTask& t, int& status) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (!t.working_dir.empty()) posix_spawn_file_actions_addchdir_np(&actions, t.working_dir.c_str());
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   std::vector<char*> argv;
   for (const auto& a : t.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  execvp(argv[0], argv.data());
-  _exit(127);
-}
-
-/// Starts a program task in a child; -1 if fork fails.
-pid_t spawn(const PoolTask& t) {
-  const pid_t pid = fork();
-  if (pid == 0) exec_program(t);
-  return pid;
+  pid_t pid = -1;
+  const int err = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err == 0) return pid;
+  std::error_code ec;
+  status = !t.working_dir.empty() && !std::filesystem::is_directory(t.working_dir, ec) ? 126 : 127;
+  return -1;
 }
 
 int wait_for(pid_t pid) {
@@ -62,66 +67,90 @@ std::vector<PoolOutcome> run_pool(const std::vector<PoolTask>& tasks, int jobs) 
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return tasks[a].cost > tasks[b].cost; });
+  std::fflush(nullptr);
   if (jobs <= 1) {
     for (const std::size_t i : order) {
       const auto t0 = Clock::now();
       if (tasks[i].body) {
         tasks[i].body();
       } else {
-        std::fflush(nullptr);
-        const pid_t pid = spawn(tasks[i]);
-        out[i].status = pid < 0 ? 127 : wait_for(pid);
+        int status = 0;
+        const pid_t pid = spawn(tasks[i], status);
+        out[i].status = pid < 0 ? status : wait_for(pid);
       }
       out[i].wall_s = seconds_since(t0);
     }
     return out;
   }
-  // Programs run in child processes; C++ tasks run here, in this process, while up to jobs - 1
-  // programs run beside them (a C++ task of the assembly takes milliseconds, a fork of this
-  // process with its data costs more than that), then up to `jobs` programs.
+  // C++ tasks run on this thread, one after the other, while up to jobs - 1 programs run beside
+  // them (a C++ task of the assembly takes milliseconds, a process with a copy of the study's
+  // data would cost more than that), then up to `jobs` programs. A second thread starts the
+  // programs and reaps them, so a finished program is replaced at once, also while a C++ task
+  // runs. Each task writes only its own files and its own outcome.
   std::vector<std::size_t> bodies, programs;
   for (const std::size_t i : order) (tasks[i].body ? bodies : programs).push_back(i);
-  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
-  std::size_t next_body = 0, next = 0;
-  auto reap = [&](bool block) {
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, block ? 0 : WNOHANG);
-    if (pid <= 0) return pid == 0 ? false : errno == EINTR;
-    const auto it = running.find(pid);
-    if (it != running.end()) {
-      out[it->second.first].status = exit_status(status);
-      out[it->second.first].wall_s = seconds_since(it->second.second);
-      running.erase(it);
-    }
-    return true;
-  };
-  std::fflush(nullptr);
-  while (next_body < bodies.size() || next < programs.size() || !running.empty()) {
-    const int slots = next_body < bodies.size() ? jobs - 1 : jobs;
-    while (next < programs.size() && static_cast<int>(running.size()) < slots) {
+  std::mutex m;
+  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;  // guarded by m
+  std::size_t next = 0;                                                // guarded by m
+  bool bodies_done = bodies.empty(), stop = false;                     // guarded by m
+  auto fill = [&] {  // with m held: start programs up to the free slots
+    const int slots = bodies_done ? jobs : jobs - 1;
+    while (!stop && next < programs.size() && static_cast<int>(running.size()) < slots) {
       const std::size_t i = programs[next++];
-      const pid_t pid = spawn(tasks[i]);
-      if (pid < 0) out[i].status = 127;
+      int status = 0;
+      const pid_t pid = spawn(tasks[i], status);
+      if (pid < 0) out[i].status = status;
       else running[pid] = {i, Clock::now()};
     }
-    if (next_body < bodies.size()) {
-      const std::size_t i = bodies[next_body++];
-      const auto t0 = Clock::now();
-      try {
-        tasks[i].body();
-      } catch (...) {
-        while (!running.empty() && reap(true)) {
-        }
-        throw;
+  };
+  auto programs_loop = [&] {
+    std::unique_lock<std::mutex> lock(m);
+    while (true) {
+      fill();
+      if (running.empty()) return;  // fill() left a slot free: every program is started (or stop)
+      lock.unlock();
+      int status = 0;
+      const pid_t pid = waitpid(-1, &status, 0);  // EINTR (interrupt flag set): wait on
+      const int err = errno;
+      lock.lock();
+      if (pid < 0) {
+        if (err == ECHILD) return;  // nothing left to reap (not expected)
+        continue;
       }
-      out[i].wall_s = seconds_since(t0);
-      while (!running.empty() && reap(false)) {
+      const auto it = running.find(pid);
+      if (it != running.end()) {
+        out[it->second.first].status = exit_status(status);
+        out[it->second.first].wall_s = seconds_since(it->second.second);
+        running.erase(it);
       }
-      continue;
     }
-    if (running.empty()) continue;
-    if (!reap(true) && errno != EINTR) break;
+  };
+  std::thread reaper;
+  {
+    std::lock_guard<std::mutex> lock(m);
+    fill();  // the first programs start before the first C++ task
   }
+  reaper = std::thread(programs_loop);
+  try {
+    for (const std::size_t i : bodies) {
+      const auto t0 = Clock::now();
+      tasks[i].body();
+      out[i].wall_s = seconds_since(t0);
+    }
+  } catch (...) {
+    {
+      std::lock_guard<std::mutex> lock(m);
+      stop = true;  // no new programs; the running ones are waited for
+    }
+    reaper.join();
+    throw;
+  }
+  {
+    std::lock_guard<std::mutex> lock(m);
+    bodies_done = true;
+    fill();  // the C++ tasks' slot goes to a program now
+  }
+  reaper.join();
   return out;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // A small pool for the assembly of a study folder (reports/writers.cpp): independent tasks, each
 // a C++ function or an external program (gnuplot), longest first. Programs run in child
-// processes, up to `jobs` at a time; C++ tasks run in this process, with up to jobs - 1 programs
-// beside them (the assembly's C++ tasks take milliseconds; forking this process with the
-// study's data would cost more than that).
+// processes (posix_spawnp), up to `jobs` at a time; C++ tasks run in this process, one at a time
+// on the calling thread, with up to jobs - 1 programs beside them that a second thread starts and
+// reaps (the assembly's C++ tasks take milliseconds; a process with a copy of the study's data
+// would cost more than that).
 
 #include <filesystem>
 #include <functional>

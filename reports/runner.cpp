@@ -207,27 +207,34 @@ ComputeTimes run_in_process(const model::Aircraft& aircraft, const StudySettings
   return times;
 }
 
-/// Reads the unit files of `config`, writes configs/<config>.json and removes the unit files;
-/// returns the configuration.
-ConfigResult combine_unit_files(const fs::path& dir, const StudySettings& settings, const CaseInfo& info,
-                        const std::string& config, const std::vector<Unit>& units) {
+/// The parts of one configuration as its units report, parsed from their files while the other
+/// units still run; combined (and the unit files removed) when the last one is in.
+struct PendingConfig {
   ConfigResult sweep;
   std::vector<std::pair<int, ConfigResult>> loci;
   std::vector<fs::path> files;
-  for (const auto& u : units) {
-    if (u.config != config) continue;
-    files.push_back(unit_file(dir, u));
-    ConfigResult part = config_from_json(Json::parse(read_text(files.back())));
-    if (u.locus < 0) sweep = std::move(part);
-    else loci.emplace_back(u.locus, std::move(part));
-  }
-  std::sort(loci.begin(), loci.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+};
+
+/// Reads the file of a finished unit into its configuration's parts.
+void take_unit_file(const fs::path& dir, const Unit& u, PendingConfig& pending) {
+  pending.files.push_back(unit_file(dir, u));
+  ConfigResult part = config_from_json(Json::parse(read_text(pending.files.back())));
+  if (u.locus < 0) pending.sweep = std::move(part);
+  else pending.loci.emplace_back(u.locus, std::move(part));
+}
+
+/// Writes configs/<config>.json from the parts of a complete configuration (loci in detail-speed
+/// order, whatever order they came in) and removes the unit files; returns the configuration.
+ConfigResult combine_pending(const fs::path& dir, const StudySettings& settings, const CaseInfo& info,
+                             const std::string& config, PendingConfig pending) {
+  std::sort(pending.loci.begin(), pending.loci.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<ConfigResult> parts;
-  for (auto& [k, part] : loci) parts.push_back(std::move(part));
-  ConfigResult r = combine_parts(std::move(sweep), std::move(parts));
+  for (auto& [k, part] : pending.loci) parts.push_back(std::move(part));
+  ConfigResult r = combine_parts(std::move(pending.sweep), std::move(parts));
   write_atomic(config_file(dir, config), dump_json(config_to_json(r, settings, info)));
   std::error_code ec;
-  for (const auto& f : files) fs::remove(f, ec);
+  for (const auto& f : pending.files) fs::remove(f, ec);
   return r;
 }
 
@@ -309,6 +316,7 @@ ComputeTimes run_workers(const model::Aircraft& aircraft, const StudySettings& s
   const std::vector<Unit> units = plan_units(settings, configs);
   std::map<std::string, int> remaining;
   for (const auto& u : units) ++remaining[u.config];
+  std::map<std::string, PendingConfig> pending;
   jobs = std::min<int>(jobs, static_cast<int>(units.size()));
   struct Worker {
     pid_t pid = -1;
@@ -407,9 +415,17 @@ ComputeTimes run_workers(const model::Aircraft& aircraft, const StudySettings& s
         retire(w);  // the worker exits after a failed unit
         continue;
       }
-      if (!stopping && --remaining[u.config] == 0)
-        times.results[u.config] = combine_unit_files(dir, settings, info, u.config, units);
+      // The worker gets its next unit first; then this process reads the finished one (and
+      // writes its configuration's file if it was the last), while the workers compute.
       dispatch(w);
+      if (!stopping) {
+        PendingConfig& part = pending[u.config];
+        take_unit_file(dir, u, part);
+        if (--remaining[u.config] == 0) {
+          times.results[u.config] = combine_pending(dir, settings, info, u.config, std::move(part));
+          pending.erase(u.config);
+        }
+      }
     }
   }
   for (auto& w : workers) {

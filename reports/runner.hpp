@@ -12,9 +12,10 @@
 // --jobs workers are forked once, after the case is loaded; the parent hands out units longest
 // first over a socket pair, a worker computes one, writes it to configs/<config>.<unit>.json
 // atomically, reports back and gets the next (each worker computes the loci's start trims
-// itself on first need: locus_start_trims, bitwise the "off" sweep's); when the last
-// unit of a configuration is done the parent combines them into configs/<config>.json (exactly
-// as run_config would) and removes the unit files. The result does not depend on the number of
+// itself on first need: locus_start_trims, bitwise the "off" sweep's); the parent hands the
+// worker its next unit before it reads the finished unit's file, and when the last unit of a
+// configuration is in it combines them into configs/<config>.json (exactly as run_config would)
+// and removes the unit files. The result does not depend on the number of
 // workers. The assembly then runs its tables and gnuplot figures as --jobs parallel tasks
 // (reports/pool.hpp).
 //
