@@ -47,6 +47,39 @@ ChordRoots chord_roots(double a, double b, double c0) noexcept {
   return {true, t1, t2};
 }
 
+// The part [s, t] of the edge p + tau d, tau in [0, 1], inside the unit circle (centre frame,
+// scaled by 1/r), from f(tau) = |p + tau d|^2 - 1 = a tau^2 + 2 b tau + fp with end values fp and
+// fq. An end inside the circle (f <= 0) is its own end of the span, so it needs no root; an edge
+// with both ends outside crosses the circle only if f has its minimum -b/a inside (0, 1), which
+// is tested before any square root. The roots are the cancellation-free ones of chord_roots, one
+// division each. The same span as chord_roots(a, b, fp) clipped to [0, 1], to rounding.
+struct EdgeSpan {
+  bool hit;
+  double s;
+  double t;
+};
+
+EdgeSpan edge_span_in_unit_circle(double a, double b, double fp, double fq) noexcept {
+  const bool p_in = fp <= 0.0, q_in = fq <= 0.0;
+  if (p_in && q_in) return {true, 0.0, 1.0};
+  if (!p_in && !q_in) {
+    if (!(b < 0.0 && -b < a)) return {false, 0.0, 0.0};
+    const ChordRoots chord = chord_roots(a, b, fp);
+    if (!chord.real || chord.t2 <= 0.0 || chord.t1 >= 1.0) return {false, 0.0, 0.0};
+    return {true, std::max(0.0, chord.t1), std::min(1.0, chord.t2)};
+  }
+  const double sq = std::sqrt(std::max(0.0, b * b - a * fp));
+  if (p_in) {  // leaves the circle at the larger root
+    const double t = b <= 0.0 ? (sq - b) / a : fp / -(b + sq);
+    if (!(t > 0.0)) return {false, 0.0, 0.0};  // p on the circle, edge heading out
+    return {true, 0.0, std::min(1.0, t)};
+  }
+  // Enters at the smaller root (b < 0 here: f falls from fp > 0 to fq <= 0).
+  const double s = b < 0.0 ? fp / (sq - b) : -(b + sq) / a;
+  if (!(s < 1.0)) return {false, 0.0, 0.0};  // q on the circle, edge arriving from outside
+  return {true, std::max(0.0, s), 1.0};
+}
+
 double dist2_point_segment(const Vector2d& p, const Vector2d& a, const Vector2d& b) noexcept {
   const Vector2d d = b - a;
   const double dd = d.squaredNorm();
@@ -263,17 +296,27 @@ double convex_polygon_circle_area(const Circle& circle, std::span<const Vector2d
     const double theta = std::atan2(sn, cs);
     return theta - std::sin(theta);
   };
+  // Scaled centre-frame vertices and their values of |p|^2 - 1 (each vertex once, not per edge).
+  constexpr std::size_t kStack = 8;
+  if (n > kStack) return circle_polygon_area(circle, poly);
+  std::array<Vector2d, kStack> pc;
+  std::array<double, kStack> f;
   for (std::size_t i = 0; i < n; ++i) {
+    pc[i] = (poly[i] - centre) * inv_r;
+    f[i] = pc[i].squaredNorm() - 1.0;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = i + 1 == n ? 0 : i + 1;
     const Vector2d& p_in = poly[i];
-    const Vector2d& q_in = poly[i + 1 == n ? 0 : i + 1];
+    const Vector2d& q_in = poly[j];
     const Vector2d d = (q_in - p_in) * inv_r;
     const double a = d.squaredNorm();
     if (a == 0.0) continue;
-    const Vector2d p = (p_in - centre) * inv_r;
-    const ChordRoots chord = chord_roots(a, d.dot(p), p.squaredNorm() - 1.0);
-    if (!chord.real || chord.t2 <= 0.0 || chord.t1 >= 1.0) continue;
-    const double s = std::max(0.0, chord.t1);
-    const double t = std::min(1.0, chord.t2);
+    const Vector2d& p = pc[i];
+    const EdgeSpan span = edge_span_in_unit_circle(a, d.dot(p), f[i], f[j]);
+    if (!span.hit) continue;
+    const double s = span.s;
+    const double t = span.t;
     if (!have_hit) origin = s == 0.0 ? p_in : Vector2d(p_in + s * (q_in - p_in));
     const Vector2d p_o = (p_in - origin) * inv_r;
     const Vector2d u_o = s == 0.0 ? p_o : Vector2d(p_o + s * d);
