@@ -1,5 +1,7 @@
 #include "model/rotor.hpp"
 
+#include "model/fast_atan2.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -77,7 +79,7 @@ RotorLoads rotor_loads(const RotorParams& rotor, const HubMotion& hub, const Fla
         cd_el = cd;
       } else {
         const double U = std::sqrt(U_T * U_T + U_P * U_P);
-        const double alpha = theta + std::atan2(U_P, U_T);
+        const double alpha = theta + fast_atan2(U_P, U_T);
         const auto coeffs = rotor.airfoil(alpha);
         const double cl = lifting ? coeffs[0] : 0.0;
         const double cd = coeffs[1];
