@@ -42,6 +42,26 @@ BENCHMARK_CAPTURE(BM_Evaluate, 40kt_wake_all, 40.0, true);
 BENCHMARK_CAPTURE(BM_Evaluate, 60kt_wake_off, 60.0, false);
 BENCHMARK_CAPTURE(BM_Evaluate, 60kt_wake_all, 60.0, true);
 
+// The wake's own cost at one state: both evaluations at the wake-on trim, so the two differ only
+// by the wake (BM_Evaluate compares each configuration at its own trim, where the rotor's flow,
+// and with it the cost of its blade elements, differs too).
+void BM_EvaluateAtWakeTrim(benchmark::State& state, double speed_kt, bool wake_on) {
+  const trim::TrimResult r = trimmed(speed_kt, model::WakeActivation::all());
+  const model::WakeActivation wake = wake_on ? model::WakeActivation::all() : model::WakeActivation::off();
+  for (auto _ : state) {
+    model::Evaluation ev = model::evaluate(bo105(), r.x, r.u, r.environment, wake);
+    benchmark::DoNotOptimize(ev);
+  }
+}
+BENCHMARK_CAPTURE(BM_EvaluateAtWakeTrim, hover_wake_off, 0.0, false);
+BENCHMARK_CAPTURE(BM_EvaluateAtWakeTrim, hover_wake_all, 0.0, true);
+BENCHMARK_CAPTURE(BM_EvaluateAtWakeTrim, 20kt_wake_off, 20.0, false);
+BENCHMARK_CAPTURE(BM_EvaluateAtWakeTrim, 20kt_wake_all, 20.0, true);
+BENCHMARK_CAPTURE(BM_EvaluateAtWakeTrim, 40kt_wake_off, 40.0, false);
+BENCHMARK_CAPTURE(BM_EvaluateAtWakeTrim, 40kt_wake_all, 40.0, true);
+BENCHMARK_CAPTURE(BM_EvaluateAtWakeTrim, 60kt_wake_off, 60.0, false);
+BENCHMARK_CAPTURE(BM_EvaluateAtWakeTrim, 60kt_wake_all, 60.0, true);
+
 // The parts of the wake-on cost at a wake-on trim: building the wake, and the influence factor of
 // one target's mesh (argument: WakeTarget index, order HT, VF, TR, TB, CW).
 void BM_WakeBuild(benchmark::State& state, double speed_kt) {
@@ -71,6 +91,7 @@ void BM_WakeFactor(benchmark::State& state, double speed_kt) {
   state.counters["elements"] = static_cast<double>(model::wake_target_elements(bo105().wake, target));
 }
 BENCHMARK_CAPTURE(BM_WakeFactor, 0kt, 0.0)->DenseRange(0, 4);
+BENCHMARK_CAPTURE(BM_WakeFactor, 20kt, 20.0)->DenseRange(0, 4);
 BENCHMARK_CAPTURE(BM_WakeFactor, 40kt, 40.0)->DenseRange(0, 4);
 BENCHMARK_CAPTURE(BM_WakeFactor, 60kt, 60.0)->DenseRange(0, 4);
 
