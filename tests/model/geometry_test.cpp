@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <Eigen/Geometry>
 
 #include <array>
@@ -479,6 +481,49 @@ TEST(ConvexPolygonArea, AgreesWithTheGeneralRoutine) {
   }
   EXPECT_GT(centre_outside_partial, 2000);  // the fast path was exercised on boundary cases
   EXPECT_GT(centre_inside, 100);
+}
+
+TEST(ProjectedTriangleFraction, BelowThePlaneAgreesWithTheGeneralRoutine) {
+  // Triangles wholly below the TPP take the cull and the convex routine (coordinates relative to
+  // vertex 0, the edge spans of edge_span_in_unit_circle); they must give the general routine's
+  // fraction, small and thin triangles and ones far from the circle centre included. Bound: the same 1e-12 of the area scale as
+  // above, relative to the triangle's own area (size >= 0.05 r, area >= 1e-3 of its L^2, so the
+  // bound on the fraction is 1e-12 r^2 / area; measured 4e-12 at most, the general routine's
+  // own centre-frame rounding on the smallest triangles).
+  std::mt19937 rng(20261221u);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> radius(0.3, 2.0);
+  std::uniform_real_distribution<double> depth(0.01, 2.0);
+  int partial = 0, full = 0, empty = 0;
+  double worst = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const Circle c{Vector2d(unit(rng), unit(rng)), radius(rng)};
+    const Vector2d g = c.centre + c.radius * Vector2d(unit(rng), unit(rng)) * 1.2;
+    const double s = c.radius * (0.05 + std::abs(unit(rng))) * (i % 4 == 0 ? 0.1 : 1.0);
+    const std::array<Vector2d, 3> xy{g + s * Vector2d(unit(rng), unit(rng)),
+                                     g + s * Vector2d(unit(rng), unit(rng)),
+                                     g + s * Vector2d(unit(rng), unit(rng))};
+    const double area = area2d(xy[0], xy[1], xy[2]);
+    const double l2 = std::max({(xy[1] - xy[0]).squaredNorm(), (xy[2] - xy[1]).squaredNorm(),
+                                (xy[0] - xy[2]).squaredNorm()});
+    if (area < 1e-3 * l2) continue;
+    const std::array<Vector3d, 3> tri{Vector3d(xy[0].x(), xy[0].y(), -depth(rng)),
+                                      Vector3d(xy[1].x(), xy[1].y(), -depth(rng)),
+                                      Vector3d(xy[2].x(), xy[2].y(), -depth(rng))};
+    const auto pf = projected_triangle_fraction(c, tri);
+    ASSERT_FALSE(pf.edge_on);
+    const std::vector<Vector2d> poly(xy.begin(), xy.end());
+    const double general = std::clamp(circle_polygon_area(c, poly) / area, 0.0, 1.0);
+    worst = std::max(worst, std::abs(pf.fraction - general));
+    ASSERT_NEAR(pf.fraction, general, 1e-12 * c.radius * c.radius / area) << "case " << i;
+    if (pf.fraction == 1.0) ++full;
+    else if (pf.fraction == 0.0) ++empty;
+    else ++partial;
+  }
+  std::cout << "worst fraction difference: " << worst << "\n";
+  EXPECT_GT(partial, 3000);
+  EXPECT_GT(full, 500);
+  EXPECT_GT(empty, 500);
 }
 
 TEST(Helpers, TriangleAreaAndIncentre) {
