@@ -73,7 +73,8 @@ struct RotorParams {
   // integrated span) for the lifting part [x_root, B] and the drag-only tip part [B, 1];
   // azimuth samples psi_j = 2 pi j / N with cos/sin tables.
   std::vector<double> radial_x, radial_w;
-  std::vector<bool> radial_lifting;
+  std::vector<unsigned char> radial_lifting;  ///< 1: lifting, 0: drag-only (a byte, not vector<bool>:
+                                              ///< read at every blade element)
   std::vector<double> azimuth_cos, azimuth_sin;
   bool small_angle = false;     ///< test hook: classical linear small-angle element aerodynamics
 };

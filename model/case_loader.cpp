@@ -109,12 +109,12 @@ RotorParams compile_rotor(const RotorSpec& s, const Mat3& axes_rows, bool flappi
   gauss_legendre(s.radial_points, r.root_cutout, s.tip_loss, x1, w1);
   r.radial_x = x1;
   r.radial_w = w1;
-  r.radial_lifting.assign(x1.size(), true);
+  r.radial_lifting.assign(x1.size(), 1);
   if (s.tip_loss < 1.0) {
     gauss_legendre(s.tip_points, s.tip_loss, 1.0, x2, w2);
     r.radial_x.insert(r.radial_x.end(), x2.begin(), x2.end());
     r.radial_w.insert(r.radial_w.end(), w2.begin(), w2.end());
-    r.radial_lifting.insert(r.radial_lifting.end(), x2.size(), false);
+    r.radial_lifting.insert(r.radial_lifting.end(), x2.size(), 0);
   }
   for (int j = 0; j < s.azimuth_points; ++j) {
     const double psi = 2.0 * std::numbers::pi * j / s.azimuth_points;

@@ -43,10 +43,10 @@ inline constexpr std::array<double, 4> kAtanSplit{0.09849140335716425, 0.3033466
 inline double fast_atan2(double y, double x) noexcept {
   const double ax = std::abs(x), ay = std::abs(y);
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  // NaN fails both comparisons; (0, 0) would divide 0 by 0.
-  if (!(ax < kInf && ay < kInf) || (ax == 0.0 && ay == 0.0)) return std::atan2(y, x);
-  const bool steep = ay > ax;
+  const bool steep = ay > ax;  // false if either is NaN
   const double lo = steep ? ax : ay, hi = steep ? ay : ax;
+  // To libm: a NaN (in hi, or in lo, which then fails lo <= hi), an infinity, and (0, 0).
+  if (!(hi < kInf && lo <= hi && hi > 0.0)) return std::atan2(y, x);
   const int k = (lo > detail::kAtanSplit[0] * hi) + (lo > detail::kAtanSplit[1] * hi) +
                 (lo > detail::kAtanSplit[2] * hi) + (lo > detail::kAtanSplit[3] * hi);
   const double c = detail::kAtanNode[static_cast<std::size_t>(k)];

@@ -63,7 +63,7 @@ RotorLoads rotor_loads(const RotorParams& rotor, const HubMotion& hub, const Fla
       const double U_T = ut0 + ut1 * x;
       const double U_P = up0 + up1 * x;
       const double theta = theta_psi + rotor.twist * x;
-      const bool lifting = rotor.radial_lifting[k];
+      const bool lifting = rotor.radial_lifting[k] != 0;
       double F_t = 0, F_n = 0;
       double alpha_el = 0, cl_el = 0, cd_el = 0;
       if (rotor.small_angle) {

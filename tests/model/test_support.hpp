@@ -67,7 +67,7 @@ inline void plain_quadrature(model::RotorParams& rotor, int n_radial, int n_azim
   rotor.root_cutout = 0.0;
   rotor.tip_loss = 1.0;
   model::gauss_legendre(n_radial, 0.0, 1.0, rotor.radial_x, rotor.radial_w);
-  rotor.radial_lifting.assign(rotor.radial_x.size(), true);
+  rotor.radial_lifting.assign(rotor.radial_x.size(), 1);
   rotor.azimuth_cos.clear();
   rotor.azimuth_sin.clear();
   for (int j = 0; j < n_azimuth; ++j) {
