@@ -25,13 +25,24 @@ trim::TrimResult trimmed(double speed_kt, const model::WakeActivation& wake) {
   return t.solve(c, wake);
 }
 
-void BM_Evaluate(benchmark::State& state, double speed_kt, bool wake_on) {
+// evaluate() at a trimmed state. BM_Evaluate: each configuration at its own trim (wake off at the
+// wake-off trim, all at the wake-on trim). BM_EvaluateAtWakeTrim: both at the wake-on trim, so the
+// two differ only by the wake (at their own trims the rotor's flow, and with it the cost of its
+// blade elements, differs too).
+void evaluate_at_trim(benchmark::State& state, double speed_kt, bool trim_wake_on, bool wake_on) {
   const model::WakeActivation wake = wake_on ? model::WakeActivation::all() : model::WakeActivation::off();
-  const trim::TrimResult r = trimmed(speed_kt, wake);
+  const trim::TrimResult r =
+      trimmed(speed_kt, trim_wake_on ? model::WakeActivation::all() : model::WakeActivation::off());
   for (auto _ : state) {
     model::Evaluation ev = model::evaluate(bo105(), r.x, r.u, r.environment, wake);
     benchmark::DoNotOptimize(ev);
   }
+}
+void BM_Evaluate(benchmark::State& state, double speed_kt, bool wake_on) {
+  evaluate_at_trim(state, speed_kt, wake_on, wake_on);
+}
+void BM_EvaluateAtWakeTrim(benchmark::State& state, double speed_kt, bool wake_on) {
+  evaluate_at_trim(state, speed_kt, true, wake_on);
 }
 BENCHMARK_CAPTURE(BM_Evaluate, hover_wake_off, 0.0, false);
 BENCHMARK_CAPTURE(BM_Evaluate, hover_wake_all, 0.0, true);
@@ -41,18 +52,6 @@ BENCHMARK_CAPTURE(BM_Evaluate, 40kt_wake_off, 40.0, false);
 BENCHMARK_CAPTURE(BM_Evaluate, 40kt_wake_all, 40.0, true);
 BENCHMARK_CAPTURE(BM_Evaluate, 60kt_wake_off, 60.0, false);
 BENCHMARK_CAPTURE(BM_Evaluate, 60kt_wake_all, 60.0, true);
-
-// The wake's own cost at one state: both evaluations at the wake-on trim, so the two differ only
-// by the wake (BM_Evaluate compares each configuration at its own trim, where the rotor's flow,
-// and with it the cost of its blade elements, differs too).
-void BM_EvaluateAtWakeTrim(benchmark::State& state, double speed_kt, bool wake_on) {
-  const trim::TrimResult r = trimmed(speed_kt, model::WakeActivation::all());
-  const model::WakeActivation wake = wake_on ? model::WakeActivation::all() : model::WakeActivation::off();
-  for (auto _ : state) {
-    model::Evaluation ev = model::evaluate(bo105(), r.x, r.u, r.environment, wake);
-    benchmark::DoNotOptimize(ev);
-  }
-}
 BENCHMARK_CAPTURE(BM_EvaluateAtWakeTrim, hover_wake_off, 0.0, false);
 BENCHMARK_CAPTURE(BM_EvaluateAtWakeTrim, hover_wake_all, 0.0, true);
 BENCHMARK_CAPTURE(BM_EvaluateAtWakeTrim, 20kt_wake_off, 20.0, false);
