@@ -452,9 +452,18 @@ struct SquareSolver::Impl {
     // Bounds are not relaxed (default 1e-8 relative): every iterate, and thus every residual
     // evaluation, stays within the caller's bounds, and the returned x needs no projection.
     set("bound_relax_factor", 0.0);
-    // The barrier only keeps x̃ interior; the adaptive (quality-function) update drives mu down
-    // as fast as the Newton iteration allows instead of in fixed monotone stages.
-    set("mu_strategy", "adaptive");
+    // The barrier only keeps x̃ interior (the bounds are normally inactive at a trim): a monotone
+    // barrier from a small mu, and iterative refinement only when the residual asks for it. The
+    // cost of a trim beyond its residual evaluations is the number of linear solves: MUMPS 5.5
+    // recomputes its save/restore memory estimate (~180 k instructions) in every call, and the
+    // adaptive quality-function oracle added two solves per iteration, the minimum refinement
+    // step one. Measured (docs/performance.md): the 15-point trim sweep -18 % instructions, the
+    // same iteration counts, the trims equal to 1.2e-8 relative (the solver tolerance); the
+    // default Bo105 and Lynx studies have no failed point and compare equal except for the
+    // nonlinear doublets, which move at the integrator's accuracy (docs/formats.md §4).
+    set("mu_strategy", "monotone");
+    set("mu_init", 1e-4);
+    set("min_refinement_steps", 0);
     set("linear_solver", "mumps");
   }
 
