@@ -7,37 +7,17 @@
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "analysis/modes.hpp"
+#include "linearize/transfer.hpp"
 
 namespace heliwake::analysis {
 namespace {
 
 using Complex = std::complex<double>;
-
-// Solves M X = X_in in place for upper Hessenberg M (destroyed) by Gaussian elimination with
-// partial pivoting; only rows k and k+1 compete for the pivot of column k.
-void solve_hessenberg(Eigen::MatrixXcd& m, Eigen::MatrixXcd& x) {
-  const Eigen::Index n = m.rows();
-  for (Eigen::Index k = 0; k + 1 < n; ++k) {
-    if (std::abs(m(k + 1, k)) > std::abs(m(k, k))) {
-      m.row(k).tail(n - k).swap(m.row(k + 1).tail(n - k));
-      x.row(k).swap(x.row(k + 1));
-    }
-    const Complex sub = m(k + 1, k);
-    if (sub == Complex(0.0, 0.0)) continue;
-    const Complex l = sub / m(k, k);
-    m.row(k + 1).tail(n - k - 1) -= l * m.row(k).tail(n - k - 1);
-    m(k + 1, k) = Complex(0.0, 0.0);
-    x.row(k + 1) -= l * x.row(k);
-  }
-  for (Eigen::Index k = n - 1; k >= 0; --k) {
-    if (k + 1 < n) x.row(k) -= m.row(k).tail(n - k - 1) * x.bottomRows(n - k - 1);
-    x.row(k) /= m(k, k);
-  }
-}
 
 }  // namespace
 
@@ -136,34 +116,21 @@ FrequencyResponse frequency_response(const Eigen::MatrixXd& a, const Eigen::Matr
   }
 
   // One-off reduction for the Hessenberg method.
-  Eigen::MatrixXd t, bq, cq;
-  if (options.method == FrequencyResponseMethod::kHessenberg && n > 0) {
-    const Eigen::VectorXd g = balancing_scale(a);
-    const Eigen::MatrixXd ab = g.cwiseInverse().asDiagonal() * a * g.asDiagonal();
-    const Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(ab);
-    t = hess.matrixH();
-    const Eigen::MatrixXd q = hess.matrixQ();
-    bq = q.transpose() * (g.cwiseInverse().asDiagonal() * b);
-    cq = (c * g.asDiagonal()) * q;
-  }
+  std::optional<linearize::HessenbergResponse> hessenberg;
+  if (options.method == FrequencyResponseMethod::kHessenberg)
+    hessenberg.emplace(a, b, c, dd);
 
   const Eigen::MatrixXcd dc = dd.cast<Complex>();
   for (Eigen::Index k = 0; k < nw; ++k) {
     const Complex jw(0.0, omega_rad_s(k));
     Eigen::MatrixXcd h = dc;
-    if (n > 0) {
-      if (options.method == FrequencyResponseMethod::kHessenberg) {
-        Eigen::MatrixXcd shifted = -t.cast<Complex>();
-        shifted.diagonal().array() += jw;
-        Eigen::MatrixXcd x = bq.cast<Complex>();
-        solve_hessenberg(shifted, x);
-        h += cq.cast<Complex>() * x;
-      } else {
-        Eigen::MatrixXcd shifted = -a.cast<Complex>();
-        shifted.diagonal().array() += jw;
-        const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(shifted);
-        h += c.cast<Complex>() * lu.solve(b.cast<Complex>());
-      }
+    if (hessenberg) {
+      h = (*hessenberg)(omega_rad_s(k));
+    } else if (n > 0) {
+      Eigen::MatrixXcd shifted = -a.cast<Complex>();
+      shifted.diagonal().array() += jw;
+      const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(shifted);
+      h += c.cast<Complex>() * lu.solve(b.cast<Complex>());
     }
     for (Eigen::Index o = 0; o < p; ++o)
       for (Eigen::Index i = 0; i < m; ++i)

@@ -187,31 +187,6 @@ void fill_figures(Mode& m) {
 
 std::span<const LabelRule> label_rules() { return kRules; }
 
-Eigen::VectorXd balancing_scale(const Eigen::MatrixXd& a) {
-  const Eigen::Index n = a.rows();
-  Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
-  Eigen::MatrixXd m = a.cwiseAbs();
-  for (int sweep = 0; sweep < 100; ++sweep) {
-    bool changed = false;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double c = m.col(i).sum() - m(i, i);
-      const double r = m.row(i).sum() - m(i, i);
-      if (!(c > 0.0) || !(r > 0.0)) continue;
-      const double e = std::clamp(std::round(0.5 * std::log2(r / c)), -60.0, 60.0);
-      if (e == 0.0) continue;
-      const double f = std::exp2(e);
-      if (c * f + r / f < 0.95 * (c + r)) {
-        d(i) *= f;
-        m.row(i) /= f;
-        m.col(i) *= f;
-        changed = true;
-      }
-    }
-    if (!changed) break;
-  }
-  return d;
-}
-
 void label_modes(ModalAnalysis& analysis, const ModalOptions& options) {
   for (Mode& m : analysis.modes) label_one(m, analysis.state_names);
   // Resolve the cyclic flap placeholder over the whole analysis.

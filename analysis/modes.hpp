@@ -14,6 +14,8 @@
 // Internally the scaled matrix is additionally balanced by exact powers of two (Parlett-Reinsch)
 // before Eigen::EigenSolver runs; this only improves accuracy and is undone exactly.
 
+#include "linearize/transfer.hpp"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -176,9 +178,7 @@ std::span<const LabelRule> label_rules();
 /// its participation factors and state names (rules above).
 void label_modes(ModalAnalysis& analysis, const ModalOptions& options = {});
 
-/// Diagonal D (exact powers of two) such that D^-1 a D has (approximately) equal off-diagonal
-/// row and column 1-norms (Parlett-Reinsch balancing without permutations).  Rows/columns whose
-/// off-diagonal part is zero keep scale 1.
-Eigen::VectorXd balancing_scale(const Eigen::MatrixXd& a);
+/// Parlett-Reinsch balancing (linearize/transfer.hpp).
+using linearize::balancing_scale;
 
 }  // namespace heliwake::analysis

@@ -1,5 +1,7 @@
 #include "linearize/condense.hpp"
 
+#include "linearize/transfer.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
@@ -154,6 +156,14 @@ FrequencyMismatch frequency_mismatch(const LinearModel& a, const LinearModel& b,
         "frequency_mismatch: need 0 < omega_min < omega_max (finite) and "
         "omega_points >= 2");
   }
+  validate(a);
+  validate(b);
+  // One Hessenberg reduction per model, then O(n^2) per frequency (linearize/transfer.hpp): the
+  // check runs at every linearization, and per-frequency dense LUs of the 18-state model were
+  // half of a trim-and-linearize point. Its ~1e-12 relative error is far below the mismatch
+  // it measures.
+  const HessenbergResponse response_a(a.A, a.B, a.C, a.D);
+  const HessenbergResponse response_b(b.A, b.B, b.C, b.D);
   const Eigen::Index ny = a.output_count();
   const Eigen::Index nu = a.input_count();
   const auto npts = static_cast<std::size_t>(o.omega_points);
@@ -165,8 +175,8 @@ FrequencyMismatch frequency_mismatch(const LinearModel& a, const LinearModel& b,
   for (std::size_t i = 0; i < npts; ++i) {
     const double t = static_cast<double>(i) / static_cast<double>(npts - 1);
     omegas[i] = i + 1 == npts ? o.omega_max : (i == 0 ? o.omega_min : std::exp(l0 + t * (l1 - l0)));
-    ha[i] = frequency_response(a, omegas[i]);
-    hb[i] = frequency_response(b, omegas[i]);
+    ha[i] = response_a(omegas[i]);
+    hb[i] = response_b(omegas[i]);
     peak = peak.cwiseMax(ha[i].cwiseAbs());
   }
   FrequencyMismatch worst;

@@ -1,0 +1,38 @@
+#pragma once
+// Frequency response of a real state-space model over many frequencies, and the diagonal
+// balancing it uses (shared by linearize's frequency-mismatch check and analysis's Bode
+// responses, analysis/frequency_response.hpp).
+//
+// HessenbergResponse: A is balanced once by a diagonal G of exact powers of two (G^-1 A G,
+// B -> G^-1 B, C -> C G; H unchanged) and reduced once to upper Hessenberg form
+// T = Q^T (G^-1 A G) Q (Eigen::HessenbergDecomposition); per frequency (jw I - T) X = Q^T G^-1 B
+// is solved by Hessenberg-structured Gaussian elimination with partial pivoting (only rows k and
+// k+1 compete for the pivot of column k), O(n^2) per frequency and input instead of the O(n^3)
+// of a dense LU, and H = C G Q X + D. Backward stable; the orthogonal reduction spreads a
+// normwise error eps |A| over all entries, so on a lightly damped 4th-order cascade the relative
+// error is ~2e-12 against ~2e-15 for a dense LU of jw I - A (tests/analysis/
+// frequency_response_test.cpp). If jw is an eigenvalue of A the result is non-finite.
+
+#include <Eigen/Core>
+
+namespace heliwake::linearize {
+
+/// Diagonal D (exact powers of two) such that D^-1 a D has (approximately) equal off-diagonal
+/// row and column 1-norms (Parlett-Reinsch balancing without permutations). Rows/columns whose
+/// off-diagonal part is zero keep scale 1.
+Eigen::VectorXd balancing_scale(const Eigen::MatrixXd& a);
+
+class HessenbergResponse {
+ public:
+  /// A n x n, B n x m, C p x n, D p x m (sizes are the caller's to check).
+  HessenbergResponse(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c,
+                     const Eigen::MatrixXd& d);
+  /// H(jw), p x m.
+  Eigen::MatrixXcd operator()(double omega) const;
+
+ private:
+  // Complex copies, made once: -T, Q^T G^-1 B, C G Q and D.
+  Eigen::MatrixXcd minus_t_, bq_, cq_, d_;
+};
+
+}  // namespace heliwake::linearize
