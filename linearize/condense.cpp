@@ -142,8 +142,9 @@ Eigen::MatrixXd dc_gain(const LinearModel& m) {
   return m.D - m.C * lu.solve(m.B);
 }
 
-FrequencyMismatch frequency_mismatch(const LinearModel& a, const LinearModel& b,
-                                     const CondenseOptions& o) {
+std::vector<FrequencyMismatch> frequency_mismatches(const LinearModel& a, const LinearModel& b,
+                                                    const CondenseOptions& o,
+                                                    const std::vector<double>& relative_floors) {
   if (a.input_count() != b.input_count() || a.output_count() != b.output_count()) {
     throw std::invalid_argument(
         "frequency_mismatch: models differ in inputs or outputs (" +
@@ -168,36 +169,49 @@ FrequencyMismatch frequency_mismatch(const LinearModel& a, const LinearModel& b,
   const Eigen::Index nu = a.input_count();
   const auto npts = static_cast<std::size_t>(o.omega_points);
   std::vector<double> omegas(npts);
-  std::vector<Eigen::MatrixXcd> ha(npts), hb(npts);
+  // |H_a| and |H_a - H_b| per frequency: all the floors need.
+  std::vector<Eigen::MatrixXd> abs_a(npts), abs_diff(npts);
   Eigen::MatrixXd peak = Eigen::MatrixXd::Zero(ny, nu);
   const double l0 = std::log(o.omega_min);
   const double l1 = std::log(o.omega_max);
   for (std::size_t i = 0; i < npts; ++i) {
     const double t = static_cast<double>(i) / static_cast<double>(npts - 1);
     omegas[i] = i + 1 == npts ? o.omega_max : (i == 0 ? o.omega_min : std::exp(l0 + t * (l1 - l0)));
-    ha[i] = response_a(omegas[i]);
-    hb[i] = response_b(omegas[i]);
-    peak = peak.cwiseMax(ha[i].cwiseAbs());
+    const Eigen::MatrixXcd ha = response_a(omegas[i]);
+    const Eigen::MatrixXcd hb = response_b(omegas[i]);
+    abs_a[i] = ha.cwiseAbs();
+    abs_diff[i] = (ha - hb).cwiseAbs();
+    peak = peak.cwiseMax(abs_a[i]);
   }
-  FrequencyMismatch worst;
-  for (std::size_t i = 0; i < npts; ++i) {
-    for (Eigen::Index r = 0; r < ny; ++r) {
-      for (Eigen::Index c = 0; c < nu; ++c) {
-        const double floor = std::max(o.absolute_floor, o.relative_floor * peak(r, c));
-        const double ref = std::max(std::abs(ha[i](r, c)), floor);
-        double err = std::abs(ha[i](r, c) - hb[i](r, c)) / ref;
-        if (std::isnan(err)) err = std::numeric_limits<double>::infinity();
-        if (worst.output < 0 || err > worst.value) {
-          worst.value = err;
-          worst.omega = omegas[i];
-          worst.output = r;
-          worst.input = c;
+  std::vector<FrequencyMismatch> result;
+  result.reserve(relative_floors.size());
+  for (const double relative_floor : relative_floors) {
+    FrequencyMismatch worst;
+    for (std::size_t i = 0; i < npts; ++i) {
+      for (Eigen::Index r = 0; r < ny; ++r) {
+        for (Eigen::Index c = 0; c < nu; ++c) {
+          const double floor = std::max(o.absolute_floor, relative_floor * peak(r, c));
+          const double ref = std::max(abs_a[i](r, c), floor);
+          double err = abs_diff[i](r, c) / ref;
+          if (std::isnan(err)) err = std::numeric_limits<double>::infinity();
+          if (worst.output < 0 || err > worst.value) {
+            worst.value = err;
+            worst.omega = omegas[i];
+            worst.output = r;
+            worst.input = c;
+          }
         }
       }
     }
+    if (worst.output < 0) worst.value = 0.0;  // no input/output pairs
+    result.push_back(worst);
   }
-  if (worst.output < 0) worst.value = 0.0;  // no input/output pairs
-  return worst;
+  return result;
+}
+
+FrequencyMismatch frequency_mismatch(const LinearModel& a, const LinearModel& b,
+                                     const CondenseOptions& o) {
+  return frequency_mismatches(a, b, o, {o.relative_floor}).front();
 }
 
 CondenseResult condense(const LinearModel& full, const std::vector<int>& fast,
@@ -249,7 +263,10 @@ CondenseResult condense(const LinearModel& full, const std::vector<int>& fast,
   const double slow_max = max_abs_eigenvalue(red.A, /*want_min=*/false);
   res.time_scale_separation =
       slow_max > 0.0 ? fast_min / slow_max : std::numeric_limits<double>::infinity();
-  res.mismatch = frequency_mismatch(full, red, options);
+  const std::vector<FrequencyMismatch> mismatches =
+      frequency_mismatches(full, red, options, {options.relative_floor, 1.0});
+  res.mismatch = mismatches[0];
+  res.peak_mismatch = mismatches[1];
   return res;
 }
 

@@ -44,6 +44,9 @@ struct CondenseResult {
   /// min |eig(A_ff)| / max |eig(A_red)| (+inf when A_red has only zero eigenvalues).
   double time_scale_separation = 0.0;
   FrequencyMismatch mismatch;  ///< full vs reduced over the CondenseOptions grid
+  /// The same with relative_floor = 1: every error relative to its pair's peak max_w |H_full,ij|
+  /// (from the same responses).
+  FrequencyMismatch peak_mismatch;
 };
 
 /// Residualises the states `fast` (set x_f' = 0 and eliminate x_f):
@@ -91,5 +94,12 @@ Eigen::MatrixXd dc_gain(const LinearModel& model);
 /// floors in `options` (inputs and outputs must match in number; std::invalid_argument otherwise).
 FrequencyMismatch frequency_mismatch(const LinearModel& a, const LinearModel& b,
                                      const CondenseOptions& options = {});
+
+/// frequency_mismatch for each of `relative_floors` in turn (options.relative_floor is ignored),
+/// from one set of responses: entry k equals frequency_mismatch with relative_floor =
+/// relative_floors[k].
+std::vector<FrequencyMismatch> frequency_mismatches(const LinearModel& a, const LinearModel& b,
+                                                    const CondenseOptions& options,
+                                                    const std::vector<double>& relative_floors);
 
 }  // namespace heliwake::linearize

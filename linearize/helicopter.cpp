@@ -465,9 +465,7 @@ HelicopterLinearization linearize_trim(const model::Aircraft& aircraft,
     rep.mismatch_output = body.output_names[static_cast<std::size_t>(cr.mismatch.output)];
     rep.mismatch_input = body.input_names[static_cast<std::size_t>(cr.mismatch.input)];
   }
-  CondenseOptions peak_options = options.condense;
-  peak_options.relative_floor = 1.0;
-  rep.peak_mismatch = frequency_mismatch(body, cr.model, peak_options);
+  rep.peak_mismatch = cr.peak_mismatch;
   if (rep.peak_mismatch.output >= 0) {
     rep.peak_mismatch_output =
         body.output_names[static_cast<std::size_t>(rep.peak_mismatch.output)];

@@ -65,19 +65,22 @@ class Evaluator {
  public:
   Evaluator(const Dynamics& f, Eigen::Index nx) : f_(f), nx_(nx) {}
 
+  /// `context()` names the evaluation in an error message; it is called only then (the
+  /// message's formatting cost more than the evaluations' own bookkeeping).
+  template <class Context>
   void operator()(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& out,
-                  const std::string& context) {
+                  const Context& context) {
     out.setZero(nx_);
     f_(x, u, out);
     ++count_;
     if (out.size() != nx_) {
       throw std::invalid_argument("perturb: f resized xdot to " + std::to_string(out.size()) +
-                                  " (expected " + std::to_string(nx_) + ") at " + context);
+                                  " (expected " + std::to_string(nx_) + ") at " + context());
     }
     for (Eigen::Index i = 0; i < nx_; ++i) {
       if (!std::isfinite(out(i))) {
         throw std::runtime_error("perturb: f returned " + format_double(out(i)) + " in output " +
-                                 std::to_string(i) + " at " + context);
+                                 std::to_string(i) + " at " + context());
       }
     }
   }
@@ -120,7 +123,9 @@ ColumnSamples sample_column(Evaluator& eval, Eigen::VectorXd& xw, Eigen::VectorX
           std::string("perturb: ") + kind + " amplitude " + std::to_string(j) + " = " +
           format_double(a) + " is not resolvable at the operating value " + format_double(base));
     }
-    eval(xw, uw, out, std::string(kind) + " " + std::to_string(j) + " step " + format_double(s));
+    eval(xw, uw, out, [&] {
+      return std::string(kind) + " " + std::to_string(j) + " step " + format_double(s);
+    });
     work(j) = base;  // bit-exact restore
     c.s(k) = s;
     c.df.col(k) = out - f0;
@@ -239,7 +244,7 @@ PerturbResult perturb(const Dynamics& f, const Eigen::VectorXd& x0, const Eigen:
   Eigen::VectorXd xw = x0;  // private work copies; the caller's vectors are never touched
   Eigen::VectorXd uw = u0;
   Eigen::VectorXd out(nx);
-  eval(xw, uw, out, "the operating point");
+  eval(xw, uw, out, [] { return std::string("the operating point"); });
   r.f0 = out;
 
   r.A.setZero(nx, nx);

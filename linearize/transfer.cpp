@@ -5,38 +5,29 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <utility>
+#include <vector>
 
 namespace heliwake::linearize {
 namespace {
 
-using Complex = std::complex<double>;
-
-// Solves M X = X_in in place for upper Hessenberg M (destroyed) by Gaussian elimination with
-// partial pivoting; only rows k and k+1 compete for the pivot of column k (compared by squared
-// magnitude: no hypot). Plain loops: at n ~ 20 and a few right-hand sides Eigen's block products
-// cost more in dispatch than in arithmetic.
-void solve_hessenberg(Eigen::MatrixXcd& m, Eigen::MatrixXcd& x) {
-  const Eigen::Index n = m.rows(), nr = x.cols();
-  for (Eigen::Index k = 0; k + 1 < n; ++k) {
-    if (std::norm(m(k + 1, k)) > std::norm(m(k, k))) {
-      for (Eigen::Index j = k; j < n; ++j) std::swap(m(k, j), m(k + 1, j));
-      for (Eigen::Index r = 0; r < nr; ++r) std::swap(x(k, r), x(k + 1, r));
-    }
-    const Complex sub = m(k + 1, k);
-    if (sub == Complex(0.0, 0.0)) continue;
-    const Complex l = sub / m(k, k);
-    for (Eigen::Index j = k + 1; j < n; ++j) m(k + 1, j) -= l * m(k, j);
-    m(k + 1, k) = Complex(0.0, 0.0);
-    for (Eigen::Index r = 0; r < nr; ++r) x(k + 1, r) -= l * x(k, r);
+// Complex arithmetic written out. std::complex's operators check every product for NaN and
+// divide through libgcc's __divdc3; here the products are the textbook ones and a quotient is
+// Smith's (one real division, no overflow of |b|^2). A non-finite model still gives non-finite
+// responses, which is all the callers ask of it.
+struct Cx {
+  double re, im;
+};
+inline Cx mul(Cx a, Cx b) { return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re}; }
+inline Cx div(Cx a, Cx b) {
+  if (std::abs(b.re) >= std::abs(b.im)) {
+    const double r = b.im / b.re, t = 1.0 / (b.re + b.im * r);
+    return {(a.re + a.im * r) * t, (a.im - a.re * r) * t};
   }
-  for (Eigen::Index r = 0; r < nr; ++r) {
-    for (Eigen::Index k = n - 1; k >= 0; --k) {
-      Complex v = x(k, r);
-      for (Eigen::Index j = k + 1; j < n; ++j) v -= m(k, j) * x(j, r);
-      x(k, r) = v / m(k, k);
-    }
-  }
+  const double r = b.re / b.im, t = 1.0 / (b.re * r + b.im);
+  return {(a.re * r + a.im) * t, (a.im * r - a.re) * t};
 }
+inline double norm(Cx a) { return a.re * a.re + a.im * a.im; }
 
 }  // namespace
 
@@ -67,28 +58,82 @@ Eigen::VectorXd balancing_scale(const Eigen::MatrixXd& a) {
 
 HessenbergResponse::HessenbergResponse(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                        const Eigen::MatrixXd& c, const Eigen::MatrixXd& d)
-    : d_(d.cast<Complex>()) {
-  if (a.rows() == 0) return;
+    : d_(d) {
+  if (a.rows() == 0) {
+    cq_.resize(c.rows(), 0);
+    bq_.resize(0, b.cols());
+    return;
+  }
   const Eigen::VectorXd g = balancing_scale(a);
   const Eigen::MatrixXd ab = g.cwiseInverse().asDiagonal() * a * g.asDiagonal();
   const Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(ab);
-  minus_t_ = -hess.matrixH().cast<Complex>();
+  minus_t_ = -hess.matrixH();
   const Eigen::MatrixXd q = hess.matrixQ();
-  bq_ = (q.transpose() * (g.cwiseInverse().asDiagonal() * b)).cast<Complex>();
-  cq_ = ((c * g.asDiagonal()) * q).cast<Complex>();
+  bq_ = q.transpose() * (g.cwiseInverse().asDiagonal() * b);
+  cq_ = (c * g.asDiagonal()) * q;
 }
 
 Eigen::MatrixXcd HessenbergResponse::operator()(double omega) const {
-  Eigen::MatrixXcd h = d_;
-  const Eigen::Index n = minus_t_.rows();
-  if (n == 0) return h;
-  Eigen::MatrixXcd shifted = minus_t_;
-  shifted.diagonal().array() += Complex(0.0, omega);
-  Eigen::MatrixXcd x = bq_;
-  solve_hessenberg(shifted, x);
-  for (Eigen::Index r = 0; r < h.cols(); ++r)
-    for (Eigen::Index j = 0; j < n; ++j)
-      for (Eigen::Index i = 0; i < h.rows(); ++i) h(i, r) += cq_(i, j) * x(j, r);
+  const Eigen::Index n = minus_t_.rows(), nr = bq_.cols(), p = cq_.rows();
+  if (n == 0) return d_.cast<std::complex<double>>();
+  Eigen::MatrixXcd h(p, nr);
+  // M = jw I - T and X = Q^T G^-1 B, both row-major (the elimination works on rows). Only the
+  // upper Hessenberg part of M is stored and touched.
+  std::vector<Cx> m(static_cast<std::size_t>(n * n)), x(static_cast<std::size_t>(n * nr));
+  const auto at = [n](Eigen::Index i, Eigen::Index j) { return static_cast<std::size_t>(i * n + j); };
+  const auto xt = [nr](Eigen::Index i, Eigen::Index r) {
+    return static_cast<std::size_t>(i * nr + r);
+  };
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = std::max<Eigen::Index>(i - 1, 0); j < n; ++j)
+      m[at(i, j)] = {minus_t_(i, j), 0.0};
+    m[at(i, i)].im = omega;
+    for (Eigen::Index r = 0; r < nr; ++r) x[xt(i, r)] = {bq_(i, r), 0.0};
+  }
+  // Gaussian elimination with partial pivoting: only rows k and k+1 compete for the pivot of
+  // column k (compared by squared magnitude).
+  for (Eigen::Index k = 0; k + 1 < n; ++k) {
+    if (norm(m[at(k + 1, k)]) > norm(m[at(k, k)])) {
+      for (Eigen::Index j = k; j < n; ++j) std::swap(m[at(k, j)], m[at(k + 1, j)]);
+      for (Eigen::Index r = 0; r < nr; ++r) std::swap(x[xt(k, r)], x[xt(k + 1, r)]);
+    }
+    const Cx sub = m[at(k + 1, k)];
+    if (sub.re == 0.0 && sub.im == 0.0) continue;
+    const Cx l = div(sub, m[at(k, k)]);
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      const Cx t = mul(l, m[at(k, j)]);
+      m[at(k + 1, j)].re -= t.re;
+      m[at(k + 1, j)].im -= t.im;
+    }
+    for (Eigen::Index r = 0; r < nr; ++r) {
+      const Cx t = mul(l, x[xt(k, r)]);
+      x[xt(k + 1, r)].re -= t.re;
+      x[xt(k + 1, r)].im -= t.im;
+    }
+  }
+  // Back substitution, all right-hand sides of a row at once.
+  for (Eigen::Index k = n - 1; k >= 0; --k) {
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      const Cx mkj = m[at(k, j)];
+      for (Eigen::Index r = 0; r < nr; ++r) {
+        const Cx t = mul(mkj, x[xt(j, r)]);
+        x[xt(k, r)].re -= t.re;
+        x[xt(k, r)].im -= t.im;
+      }
+    }
+    for (Eigen::Index r = 0; r < nr; ++r) x[xt(k, r)] = div(x[xt(k, r)], m[at(k, k)]);
+  }
+  // H = D + (C G Q) X, the real matrix times the complex one.
+  for (Eigen::Index r = 0; r < nr; ++r) {
+    for (Eigen::Index i = 0; i < p; ++i) {
+      double re = d_(i, r), im = 0.0;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        re += cq_(i, j) * x[xt(j, r)].re;
+        im += cq_(i, j) * x[xt(j, r)].im;
+      }
+      h(i, r) = std::complex<double>(re, im);
+    }
+  }
   return h;
 }
 

@@ -31,8 +31,8 @@ class HessenbergResponse {
   Eigen::MatrixXcd operator()(double omega) const;
 
  private:
-  // Complex copies, made once: -T, Q^T G^-1 B, C G Q and D.
-  Eigen::MatrixXcd minus_t_, bq_, cq_, d_;
+  // Made once, all real: -T, Q^T G^-1 B, C G Q and D.
+  Eigen::MatrixXd minus_t_, bq_, cq_, d_;
 };
 
 }  // namespace heliwake::linearize
