@@ -189,6 +189,33 @@ TEST(Condense, TimeScaleSeparationAndFrequencyMismatch) {
   EXPECT_EQ(hl::frequency_mismatch(full, full).value, 0.0);
 }
 
+TEST(Condense, MismatchesForSeveralFloorsEqualOnePassEach) {
+  // frequency_mismatches shares one set of responses between the floors; each entry must be
+  // exactly what a pass of its own gives (same arithmetic, so bitwise), and condense's
+  // peak-normalised measure is the relative_floor = 1 one.
+  const hl::LinearModel full = two_time_scale(30.0);
+  const hl::CondenseResult r = hl::condense(full, kFast);
+  hl::CondenseOptions o;
+  const std::vector<double> floors = {1e-6, 1e-2, 1.0};
+  const std::vector<hl::FrequencyMismatch> all = hl::frequency_mismatches(full, r.model, o, floors);
+  ASSERT_EQ(all.size(), floors.size());
+  for (std::size_t k = 0; k < floors.size(); ++k) {
+    o.relative_floor = floors[k];
+    const hl::FrequencyMismatch one = hl::frequency_mismatch(full, r.model, o);
+    EXPECT_EQ(all[k].value, one.value) << floors[k];
+    EXPECT_EQ(all[k].omega, one.omega) << floors[k];
+    EXPECT_EQ(all[k].output, one.output) << floors[k];
+    EXPECT_EQ(all[k].input, one.input) << floors[k];
+  }
+  // A higher floor can only lower a relative error.
+  EXPECT_GE(all[0].value, all[1].value);
+  EXPECT_GE(all[1].value, all[2].value);
+  EXPECT_GT(all[2].value, 0.0);
+  EXPECT_EQ(r.mismatch.value, all[0].value);
+  EXPECT_EQ(r.peak_mismatch.value, all[2].value);
+  EXPECT_EQ(r.peak_mismatch.omega, all[2].omega);
+}
+
 TEST(Condense, FrequencyResponseOfFirstOrderSystem) {
   hl::LinearModel m;
   m.A = Eigen::MatrixXd::Constant(1, 1, -2.0);
