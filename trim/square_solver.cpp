@@ -156,7 +156,7 @@ class SquareTnlp final : public Ipopt::TNLP {
     n = static_cast<Ipopt::Index>(n_);
     m = n;
     nnz_jac_g = n * n;  // dense
-    nnz_h_lag = 0;      // limited-memory Hessian: never evaluated
+    nnz_h_lag = 0;      // the zero Hessian (set_fixed_options)
     index_style = C_STYLE;
     return true;
   }
@@ -242,7 +242,7 @@ class SquareTnlp final : public Ipopt::TNLP {
   bool eval_h(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number, Ipopt::Index,
               const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index*, Ipopt::Index*,
               Ipopt::Number*) override {
-    return false;  // hessian_approximation = limited-memory
+    return true;  // no entries: the zero Hessian (set_fixed_options)
   }
 
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipopt::Number* x,
@@ -439,10 +439,13 @@ struct SquareSolver::Impl {
     set("sb", "yes");  // no copyright banner (it bypasses the print level)
     set("print_level", 0);
     set("print_user_options", "no");
-    // Finite-difference Jacobian (ours) and L-BFGS Hessian: for a square system with a
-    // nonsingular Jacobian the primal step is fixed by J̃ Δx̃ = −g̃ whatever the Hessian, so
-    // exact second derivatives would buy nothing.
-    set("hessian_approximation", "limited-memory");
+    // Finite-difference Jacobian (ours) and a zero Hessian of the Lagrangian: for a square system
+    // with a nonsingular Jacobian the primal step is fixed by J̃ Δx̃ = −g̃ whatever the Hessian
+    // (the KKT matrix [W + Σ, J̃ᵀ; J̃, 0] has the right inertia for any W + Σ ⪰ 0), so second
+    // derivatives would buy nothing. An L-BFGS Hessian (until 2026-12-21) cost two extra
+    // low-rank solves per update and gave the same iterates: the 40 kt trim -20 % instructions
+    // (docs/performance.md), iterations and evaluations unchanged.
+    set("hessian_approximation", "exact");
     set("jac_c_constant", "no");
     set("jac_d_constant", "no");
     set("hessian_constant", "no");

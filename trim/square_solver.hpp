@@ -12,8 +12,8 @@
 /// equations as unknowns and a nonsingular Jacobian, every Ipopt primal step solves
 /// J̃ Δx̃ = −g̃ (a Newton step), damped by the filter line search and kept strictly inside the
 /// bounds by the fraction-to-the-boundary rule. The Jacobian is dense and computed by forward
-/// differences; the Lagrangian Hessian is approximated by L-BFGS (for a square system it only
-/// affects the multipliers, not the primal step).
+/// differences; the Lagrangian Hessian is taken as zero (for a square system it only affects
+/// the multipliers, not the primal step).
 ///
 /// Ipopt itself is an implementation detail: this header does not include any Ipopt header.
 
