@@ -37,26 +37,69 @@ namespace {
 
 bool is_scalar(const Json& j) { return !j.is_array() && !j.is_object(); }
 
+void append_double(double v, std::string& out) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  if (res.ec != std::errc()) throw std::logic_error("format_number: to_chars failed");
+  out.append(buf, res.ptr);
+}
+
+template <class Integer>
+void append_integer(Integer v, std::string& out) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, res.ptr);
+}
+
+/// A string exactly as nlohmann's dump() writes it: printable ASCII other than '"' and '\\' is
+/// copied as is, anything else goes through nlohmann's escaping (and UTF-8 check).
+void append_string(const std::string& s, std::string& out) {
+  for (const char c : s) {
+    const auto ch = static_cast<unsigned char>(c);
+    if (ch < 0x20 || ch >= 0x7f || ch == '"' || ch == '\\') {
+      out += Json(s).dump();
+      return;
+    }
+  }
+  out += '"';
+  out += s;
+  out += '"';
+}
+
 void dump_scalar(const Json& j, std::string& out) {
   switch (j.type()) {
     case Json::value_t::number_float: {
       const double v = j.get<double>();
-      if (v == 0.0 && std::signbit(v))
+      if (v == 0.0 && std::signbit(v)) {
         out += "-0.0";  // "-0" would parse back as the integer 0 and lose the sign
-      else if (std::isfinite(v))
+      } else if (std::isfinite(v)) {
+        append_double(v, out);
+      } else {
+        out += '"';
         out += format_number(v);
-      else
-        out += '"' + format_number(v) + '"';
+        out += '"';
+      }
       break;
     }
+    case Json::value_t::number_integer:
+      append_integer(j.get<Json::number_integer_t>(), out);
+      break;
+    case Json::value_t::number_unsigned:
+      append_integer(j.get<Json::number_unsigned_t>(), out);
+      break;
+    case Json::value_t::string:
+      append_string(j.get_ref<const std::string&>(), out);
+      break;
     default:
-      out += j.dump();  // null, bool, integers, strings (nlohmann's escaping)
+      out += j.dump();  // null, bool (and binary, which nothing writes)
   }
 }
 
+// Objects and arrays of containers one entry per line, indented two spaces per level; arrays
+// of scalars on one line. Written straight into `out` (no per-value strings: a configuration
+// file holds ~10^5 numbers).
 void dump_value(const Json& j, int level, std::string& out) {
-  const std::string pad(static_cast<std::size_t>(2 * (level + 1)), ' ');
-  const std::string close_pad(static_cast<std::size_t>(2 * level), ' ');
+  const auto pad = static_cast<std::size_t>(2 * (level + 1));
   if (j.is_object()) {
     if (j.empty()) {
       out += "{}";
@@ -67,12 +110,14 @@ void dump_value(const Json& j, int level, std::string& out) {
     for (auto it = j.begin(); it != j.end(); ++it) {
       if (!first) out += ",\n";
       first = false;
-      out += pad;
-      out += Json(it.key()).dump();
+      out.append(pad, ' ');
+      append_string(it.key(), out);
       out += ": ";
       dump_value(it.value(), level + 1, out);
     }
-    out += "\n" + close_pad + "}";
+    out += '\n';
+    out.append(pad - 2, ' ');
+    out += '}';
   } else if (j.is_array()) {
     bool scalars = true;
     for (const auto& e : j) scalars = scalars && is_scalar(e);
@@ -93,10 +138,12 @@ void dump_value(const Json& j, int level, std::string& out) {
       for (const auto& e : j) {
         if (!first) out += ",\n";
         first = false;
-        out += pad;
+        out.append(pad, ' ');
         dump_value(e, level + 1, out);
       }
-      out += "\n" + close_pad + "]";
+      out += '\n';
+      out.append(pad - 2, ' ');
+      out += ']';
     }
   } else {
     dump_scalar(j, out);

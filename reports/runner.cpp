@@ -80,11 +80,20 @@ std::string unit_name(const StudySettings& s, const Unit& u) {
                            speed_text(s.detail_speeds_kt[static_cast<std::size_t>(u.locus)]) + "kt";
 }
 
-/// Where a worker leaves the result of a unit until its configuration is complete.
+/// Where a worker leaves the result of a unit until its configuration is complete: the unit's
+/// configuration JSON (config_to_json) encoded as CBOR (RFC 8949, nlohmann's to_cbor). Doubles
+/// are stored in binary, so they round-trip exactly as in the text form, and the parent, which
+/// reads every unit while the workers compute, spends half the CPU of a text parse on it.
 fs::path unit_file(const fs::path& dir, const Unit& u) {
   return dir / "configs" /
          (u.config + (u.locus < 0 ? std::string(".sweep") : ".locus" + std::to_string(u.locus)) +
-          ".json");
+          ".cbor");
+}
+
+std::string unit_bytes(const Json& j) {
+  std::string bytes;
+  Json::to_cbor(j, bytes);
+  return bytes;
 }
 
 /// Every unit of `configs`, longest first (ties in canonical order). Cost model in seconds of
@@ -218,7 +227,7 @@ struct PendingConfig {
 /// Reads the file of a finished unit into its configuration's parts.
 void take_unit_file(const fs::path& dir, const Unit& u, PendingConfig& pending) {
   pending.files.push_back(unit_file(dir, u));
-  ConfigResult part = config_from_json(Json::parse(read_text(pending.files.back())));
+  ConfigResult part = config_from_json(Json::from_cbor(read_text(pending.files.back())));
   if (u.locus < 0) pending.sweep = std::move(part);
   else pending.loci.emplace_back(u.locus, std::move(part));
 }
@@ -290,7 +299,7 @@ bool recv_all(int fd, void* data, std::size_t n, bool retry_eintr) {
       const ConfigResult r = compute_unit(aircraft, settings, u,
                                           start ? *start : std::vector<trim::TrimResult>{}, progress);
       throw_if_interrupted();  // discard a unit finished after the signal
-      write_atomic(unit_file(dir, u), dump_json(config_to_json(r, settings, info)));
+      write_atomic(unit_file(dir, u), unit_bytes(config_to_json(r, settings, info)));
     } catch (const Interrupted& e) {
       report.status = e.exit_code();
     } catch (const std::exception& e) {
@@ -506,7 +515,7 @@ void clean_study_folder(const fs::path& dir) {
                         "rootlocus.csv", "bode.csv", "time_response.csv", "stability.csv",
                         "stability.md", "component_loads.csv", "wake_geometry.csv",
                         "derivatives.csv", "sensitivity.csv", "handling_qualities.csv", "report.md"});
-  remove_matching(dir / "configs", {".json"});
+  remove_matching(dir / "configs", {".json", ".cbor"});
   remove_matching(dir / "linear_models", {".json"});
   remove_matching(dir / "figures", {".gp", ".svg", ".dat"});
 }
@@ -582,10 +591,14 @@ StudyOutcome run_study(const StudyRequest& request) {
 
   // Compute every configuration of this run into configs/<config>.json.
   const int jobs = std::max(request.jobs, 1);
+  const double compute_cpu0 = own_cpu_seconds();
   ComputeTimes times =
       jobs <= 1 ? run_in_process(aircraft, request.settings, info, configs, dir, request.quiet)
                 : run_workers(aircraft, request.settings, info, configs, dir, jobs, request.quiet);
   const double compute_s = seconds_since(t0) - init_s;
+  // This process's own CPU during the compute: with workers, what it spent reading their unit
+  // files and writing configs/<config>.json (time the workers could not have).
+  const double compute_own_cpu_s = own_cpu_seconds() - compute_cpu0;
 
   // Shard: record what it holds; the merge assembles the folder.
   double assemble_s = 0;
@@ -620,6 +633,7 @@ StudyOutcome run_study(const StudyRequest& request) {
   timing["wall_time_s"] = outcome.wall_time_s;
   timing["init_s"] = init_s;
   timing["compute_s"] = compute_s;
+  timing["compute_own_cpu_s"] = compute_own_cpu_s;
   timing["assemble_s"] = assemble_s;
   Json per = Json::object(), cpu = Json::object();
   for (const auto& c : configs) {

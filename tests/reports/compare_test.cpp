@@ -47,6 +47,23 @@ struct Folders : ::testing::Test {
   }
 };
 
+TEST_F(Folders, ReadTextReturnsWhatWriteAtomicWrote) {
+  // read_text reads by size, or to the end for a stream without one (a pipe).
+  std::string bytes;
+  for (int i = 0; i < 70000; ++i) bytes += static_cast<char>((i * 37) % 256);
+  write_atomic(a / "bytes.bin", bytes);
+  EXPECT_EQ(read_text(a / "bytes.bin"), bytes);
+  write_atomic(a / "empty.txt", "");
+  EXPECT_EQ(read_text(a / "empty.txt"), "");
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  ASSERT_EQ(write(fds[1], "piped\n", 6), 6);
+  close(fds[1]);
+  EXPECT_EQ(read_text("/dev/fd/" + std::to_string(fds[0])), "piped\n");
+  close(fds[0]);
+  EXPECT_THROW(read_text(a / "missing.txt"), std::invalid_argument);
+}
+
 TEST_F(Folders, IdenticalFoldersAgreeAndMissingFilesAreSkipped) {
   both("trim.csv", std::string(kTrimHeader) + trim_row("0,off", -0.47) + trim_row("40,off", -0.71));
   const CompareResult r = compare_studies(a, b);

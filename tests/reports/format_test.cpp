@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -51,6 +54,33 @@ TEST(Format, JsonNumbersRoundTripIncludingSignedZeroAndNonFinite) {
   EXPECT_EQ(back["text"].get<std::string>(), "quote \" and \\ backslash");
   EXPECT_EQ(dump_json(back), text);  // stable through a parse
   EXPECT_THROW(number_from_json(Json("x")), std::invalid_argument);
+}
+
+TEST(Format, JsonScalarsAndKeysAreWrittenAsNlohmannWritesThem) {
+  // dump_json writes strings, keys and integers itself; each must be byte for byte what
+  // nlohmann's own dump() gives (the layout aside), escapes and UTF-8 included.
+  const std::vector<Json> scalars = {
+      Json("plain ASCII ~!@#$%^&*()"), Json("quote \" backslash \\ slash /"),
+      Json("tab\tnewline\ncr\rbell\x07 del\x7f"), Json("UTF-8: \xc3\xa9\xe2\x82\xac"),
+      Json(""), Json(0), Json(-1), Json(std::numeric_limits<std::int64_t>::min()),
+      Json(std::numeric_limits<std::uint64_t>::max()), Json(true), Json(false), Json(nullptr),
+      Json(2.5)};
+  for (const Json& v : scalars) {
+    EXPECT_EQ(dump_json(v), v.dump() + "\n") << v.dump();
+    EXPECT_EQ(dump_json(Json::array({v})), "[" + v.dump() + "]\n") << v.dump();
+    if (v.is_string()) {
+      Json o = Json::object();
+      o[v.get<std::string>()] = 1;
+      EXPECT_EQ(dump_json(o), "{\n  " + v.dump() + ": 1\n}\n") << v.dump();
+    }
+  }
+  // Nesting: containers one per line, two spaces per level, empty ones inline.
+  Json n;
+  n["a"] = Json::array({Json::array({1, 2}), Json::object()});
+  n["b"] = Json::object({{"c", Json::array()}});
+  EXPECT_EQ(dump_json(n),
+            "{\n  \"a\": [\n    [1, 2],\n    {}\n  ],\n  \"b\": {\n    \"c\": []\n  }\n}\n");
+  EXPECT_THROW(dump_json(Json("bad UTF-8 \xff")), Json::type_error);
 }
 
 TEST(Format, CsvWriterChecksTheRowWidthAndSeparators) {
