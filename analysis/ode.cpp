@@ -4,9 +4,11 @@
 #include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <Eigen/LU>
 
 #include <cmath>
 #include <cstdlib>
@@ -122,6 +124,95 @@ void validate_options(int n, const OdeOptions& o) {
                                 std::to_string(order_limit) + "] (0 = default), got " +
                                 std::to_string(o.max_order));
   }
+}
+
+// ---- Dense LU linear solver through Eigen ------------------------------------------------
+// CVODE's Newton iteration solves (I - gamma J) x = b with the matrix CVODE forms in a
+// SUNDenseMatrix (difference-quotient J). SUNDIALS 6.4's own dense LU (SUNLinSol_Dense, LINPACK
+// style loops) cost 61 k instructions per factorisation and 13 k per solve of the 22-state
+// model, 9 % of a 60 s simulation; Eigen's PartialPivLU (the same partial pivoting, row of the
+// largest magnitude) does both in a fraction of that. It is a direct solver to CVODE (type
+// SUNLINEARSOLVER_DIRECT): CVODE's linear-solver interface keeps its usual gamma-ratio
+// correction, and a zero pivot is reported as SUNDIALS's recoverable SUNLS_LUFACT_FAIL, so
+// CVODE retries with a smaller step exactly as with the SUNDIALS solver.
+struct EigenDenseLu {
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  Eigen::VectorXd rhs;
+  sunindextype last_flag = 0;
+};
+
+EigenDenseLu& content_of(SUNLinearSolver s) { return *static_cast<EigenDenseLu*>(s->content); }
+
+/// Records `flag` as the solver's last flag and returns it.
+int finish(EigenDenseLu& c, int flag) {
+  c.last_flag = flag;
+  return flag;
+}
+
+SUNLinearSolver_Type eigen_lu_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID eigen_lu_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+int eigen_lu_initialize(SUNLinearSolver s) {
+  content_of(s).last_flag = 0;
+  return SUNLS_SUCCESS;
+}
+int eigen_lu_setup(SUNLinearSolver s, SUNMatrix a) {
+  EigenDenseLu& c = content_of(s);
+  const sunindextype n = SUNDenseMatrix_Rows(a);
+  if (SUNDenseMatrix_Columns(a) != n) return finish(c, SUNLS_ILL_INPUT);
+  try {
+    c.lu.compute(Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(a), n, n));
+  } catch (...) {  // bad_alloc on the first factorisation
+    return finish(c, SUNLS_MEM_FAIL);
+  }
+  for (sunindextype i = 0; i < n; ++i) {
+    if (c.lu.matrixLU()(i, i) == 0.0) {
+      c.last_flag = i + 1;  // as SUNLinSol_Dense: the 1-based column of the zero pivot
+      return SUNLS_LUFACT_FAIL;
+    }
+  }
+  return finish(c, SUNLS_SUCCESS);
+}
+int eigen_lu_solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+  EigenDenseLu& c = content_of(s);
+  const Eigen::Index n = c.lu.matrixLU().rows();
+  if (N_VGetLength(x) != n || N_VGetLength(b) != n) return finish(c, SUNLS_ILL_INPUT);
+  try {
+    c.rhs = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(b), n);  // x and b may alias
+    Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(x), n) = c.lu.solve(c.rhs);
+  } catch (...) {
+    return finish(c, SUNLS_MEM_FAIL);
+  }
+  return finish(c, SUNLS_SUCCESS);
+}
+sunindextype eigen_lu_last_flag(SUNLinearSolver s) { return content_of(s).last_flag; }
+int eigen_lu_free(SUNLinearSolver s) {
+  if (s == nullptr) return SUNLS_SUCCESS;
+  delete static_cast<EigenDenseLu*>(s->content);
+  s->content = nullptr;
+  SUNLinSolFreeEmpty(s);
+  return SUNLS_SUCCESS;
+}
+
+SUNLinearSolver make_eigen_dense_lu(sunindextype n, SUNContext ctx) {
+  SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
+  if (s == nullptr) return nullptr;
+  s->ops->gettype = eigen_lu_type;
+  s->ops->getid = eigen_lu_id;
+  s->ops->initialize = eigen_lu_initialize;
+  s->ops->setup = eigen_lu_setup;
+  s->ops->solve = eigen_lu_solve;
+  s->ops->lastflag = eigen_lu_last_flag;
+  s->ops->free = eigen_lu_free;
+  try {
+    auto* c = new EigenDenseLu;
+    c->lu = Eigen::PartialPivLU<Eigen::MatrixXd>(static_cast<Eigen::Index>(n));
+    c->rhs.resize(static_cast<Eigen::Index>(n));
+    s->content = c;
+  } catch (...) {
+    SUNLinSolFreeEmpty(s);
+    return nullptr;
+  }
+  return s;
 }
 
 }  // namespace
@@ -283,12 +374,12 @@ OdeIntegrator::OdeIntegrator(int n, OdeOptions options) {
   }
 
   if (bdf) {
-    // Newton iteration (CVODE's default nonlinear solver) with a dense LU; no Jacobian
-    // function is set, so CVODE builds it by internal difference quotients.
+    // Newton iteration (CVODE's default nonlinear solver) with a dense LU (Eigen's, above); no
+    // Jacobian function is set, so CVODE builds it by internal difference quotients.
     s.jac.reset(SUNDenseMatrix(n, n, ctx));
     if (!s.jac) throw std::runtime_error("OdeIntegrator: SUNDenseMatrix failed");
-    s.linear_solver.reset(SUNLinSol_Dense(s.y.get(), s.jac.get(), ctx));
-    if (!s.linear_solver) throw std::runtime_error("OdeIntegrator: SUNLinSol_Dense failed");
+    s.linear_solver.reset(make_eigen_dense_lu(n, ctx));
+    if (!s.linear_solver) throw std::runtime_error("OdeIntegrator: the dense LU solver failed");
     check_setup(CVodeSetLinearSolver(mem, s.linear_solver.get(), s.jac.get()),
                 "CVodeSetLinearSolver");
     if (s.options.jacobian_max_age > 0) {
