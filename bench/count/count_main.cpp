@@ -13,7 +13,8 @@
 // WAKE is off or all. `eval` trims the Bo105 at SPEED_KT (wake TRIM_WAKE) and calls evaluate()
 // CALLS times (default 100) with wake EVAL_WAKE; `sim` is the run of BM_Simulate60s: 60 s at
 // 40 kt after a 1 deg longitudinal-cyclic doublet, outputs every 0.05 s; `point` is issue 8's
-// target 3, one trim at SPEED_KT (from the trim of the speed 10 kt below, as in a sweep) and its
+// target 3, one trim at SPEED_KT (from the trim of the speed 10 kt below, as in a sweep; at 0 kt
+// from the sweep's first guess) and its
 // linearization (region method, as the study). All print what they ran and their evaluation
 // counts; divide callgrind's total by CALLS for one evaluation, and compare `point`'s total with
 // the inclusive count of model::evaluate (callgrind_annotate --inclusive=yes).
@@ -56,13 +57,14 @@ __attribute__((noinline)) analysis::NonlinearResponse count_simulation(const mod
   return analysis::simulate_nonlinear(ac, r, doublet, 60.0, 0.05);
 }
 
-// One sweep point: the trim from the previous speed's solution, then its linearization.
+// One sweep point: the trim from the previous speed's solution (hover: from the sweep's
+// momentum-theory guess, as the sweep's first point), then its linearization.
 __attribute__((noinline)) long count_point(const model::Aircraft& ac, trim::Trimmer& trimmer,
-                                           const trim::TrimResult& previous, double speed_m_s,
+                                           const trim::TrimResult* previous, double speed_m_s,
                                            const model::WakeActivation& wake, bool& ok) {
   trim::FlightCondition c;
   c.airspeed_m_s = speed_m_s;
-  const trim::TrimResult r = trimmer.solve(c, wake, &previous);
+  const trim::TrimResult r = trimmer.solve(c, wake, previous);
   ok = r.converged;
   if (!ok) return r.evaluations;
   const linearize::HelicopterLinearization lin = linearize::linearize_trim(ac, r, {});
@@ -105,9 +107,10 @@ int main(int argc, char** argv) {
     trim::TrimResult previous;
     if (!before.empty()) previous = trimmer.sweep(before, trim::FlightCondition{}, wake).back();
     bool ok = false;
-    const long evaluations = before.empty() ? 0 : count_point(ac, trimmer, previous, speed, wake, ok);
+    const long evaluations =
+        count_point(ac, trimmer, before.empty() ? nullptr : &previous, speed, wake, ok);
     std::printf("point at %s kt, wake %s: %s, %ld evaluations\n", args[1].c_str(), args[2].c_str(),
-                ok ? "ok" : "failed (or no previous speed: SPEED_KT must be >= 10)", evaluations);
+                ok ? "ok" : "failed", evaluations);
     return ok ? 0 : 1;
   }
   // The trim of BM_Simulate60s: a sweep 0-40 kt in 10 kt steps, its last point.
