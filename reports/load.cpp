@@ -75,6 +75,8 @@ LoadResult measure_load(const std::string& case_path, const LoadOptions& o) {
         row.status = "simulation failed: " + r.message;
         continue;
       }
+      row.steps = r.steps;
+      row.rhs_evaluations = r.rhs_evaluations;
       row.init_s.push_back(std::chrono::duration<double>(t1 - t0).count());
       row.run_s.push_back(std::chrono::duration<double>(t2 - t1).count());
     }
@@ -88,6 +90,10 @@ LoadResult measure_load(const std::string& case_path, const LoadOptions& o) {
   const double off = result.rows[0].mean_run_s, on = result.rows[1].mean_run_s;
   result.delta_run_s = on - off;
   result.delta_load_percent = off > 0 ? 100.0 * (on - off) / off : NAN;
+  const auto n_off = static_cast<double>(result.rows[0].rhs_evaluations);
+  const auto n_on = static_cast<double>(result.rows[1].rhs_evaluations);
+  result.delta_load_per_rhs_percent =
+      off > 0 && n_off > 0 && n_on > 0 ? 100.0 * (on / n_on - off / n_off) / (off / n_off) : NAN;
   return result;
 }
 
@@ -95,13 +101,13 @@ std::string LoadResult::table() const {
   // The paper's Table 1 layout: case, sim time, mean run time (plus spread and real-time factor).
   std::string s;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-10s %-20s %14s %11s %10s\n", "case", "sim time", "mean run time",
-                "std", "realtime");
+  std::snprintf(buf, sizeof buf, "%-10s %-20s %14s %11s %10s %7s %7s\n", "case", "sim time",
+                "mean run time", "std", "realtime", "steps", "rhs");
   s += buf;
   for (const auto& r : rows) {
-    std::snprintf(buf, sizeof buf, "%-10s %-20s %12.4f s %9.4f s %9.1fx\n",
+    std::snprintf(buf, sizeof buf, "%-10s %-20s %12.4f s %9.4f s %9.1fx %7ld %7ld\n",
                   r.config == "off" ? "wake off" : "wake on", (format_number(r.sim_time_s) + " s").c_str(),
-                  r.mean_run_s, r.std_run_s, r.realtime_factor);
+                  r.mean_run_s, r.std_run_s, r.realtime_factor, r.steps, r.rhs_evaluations);
     s += buf;
   }
   for (const auto& r : rows) {
@@ -114,6 +120,8 @@ std::string LoadResult::table() const {
   s += buf;
   std::snprintf(buf, sizeof buf, "%-31s %12.1f %%\n", "delta computational load", delta_load_percent);
   s += buf;
+  std::snprintf(buf, sizeof buf, "%-31s %12.1f %%\n", "  per rhs evaluation", delta_load_per_rhs_percent);
+  s += buf;
   for (const auto& r : rows)
     if (r.status != "ok") s += r.config + ": " + r.status + "\n";
   std::snprintf(buf, sizeof buf, "(%zu repeats each; wall-clock times)\n",
@@ -123,10 +131,12 @@ std::string LoadResult::table() const {
 }
 
 std::string LoadResult::csv() const {
-  CsvText csv{"config", "sim_time_s", "mean_run_s", "std_run_s", "init_s", "realtime_factor"};
+  CsvText csv{"config", "sim_time_s", "mean_run_s",     "std_run_s",
+              "init_s", "realtime_factor", "steps", "rhs_evaluations"};
   for (const auto& r : rows) {
     csv.text(r.config).number(r.sim_time_s).number(r.mean_run_s).number(r.std_run_s);
     csv.number(r.mean_init_s).number(r.realtime_factor);
+    csv.number(static_cast<double>(r.steps)).number(static_cast<double>(r.rhs_evaluations));
     csv.end_row();
   }
   return csv.str();

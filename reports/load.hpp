@@ -27,6 +27,10 @@ struct LoadRow {
   std::vector<double> run_s, init_s;  ///< per repeat
   double mean_run_s = 0, std_run_s = 0, mean_init_s = 0, std_init_s = 0;
   double realtime_factor = 0;  ///< sim_time_s / mean_run_s (> 1: faster than real time)
+  /// CVODE's accepted steps and right-hand-side evaluations of one run (every repeat is the
+  /// same computation, so the same counts): the wake-on/off run-time ratio is the product of
+  /// the step-count ratio and the cost ratio per evaluation.
+  long steps = 0, rhs_evaluations = 0;
   std::string status;          ///< "ok" or why a repeat failed
 };
 
@@ -34,9 +38,12 @@ struct LoadResult {
   std::vector<LoadRow> rows;  ///< off, all
   double delta_run_s = 0;
   double delta_load_percent = 0;  ///< 100 (mean_run(all) - mean_run(off)) / mean_run(off)
+  /// The same per right-hand-side evaluation: 100 (t_all / n_all - t_off / n_off) / (t_off / n_off).
+  double delta_load_per_rhs_percent = 0;
   /// Table 1 as text (stdout).
   std::string table() const;
-  /// load.csv: config, sim_time_s, mean_run_s, std_run_s, init_s, realtime_factor.
+  /// load.csv: config, sim_time_s, mean_run_s, std_run_s, init_s, realtime_factor, steps,
+  /// rhs_evaluations.
   std::string csv() const;
 };
 

@@ -403,11 +403,18 @@ TEST_F(StudyCli, LoadTable) {
   const CsvTable t = parse_csv(read_text(dir / "load.csv"), "load.csv");
   EXPECT_EQ(dump_json(Json(t.header)),
             dump_json(Json(std::vector<std::string>{"config", "sim_time_s", "mean_run_s", "std_run_s",
-                                                    "init_s", "realtime_factor"})));
+                                                    "init_s", "realtime_factor", "steps",
+                                                    "rhs_evaluations"})));
   ASSERT_EQ(t.rows.size(), 2u);
   EXPECT_EQ(t.rows[0][0], "off");
   EXPECT_EQ(t.rows[1][0], "all");
   EXPECT_GT(parse_number(t.rows[1][t.column("realtime_factor")]), 0.0);
+  // Some steps, and at least one rhs evaluation (a Newton iteration) per step.
+  for (const auto& row : t.rows) {
+    EXPECT_GE(parse_number(row[t.column("steps")]), 1.0);
+    EXPECT_GE(parse_number(row[t.column("rhs_evaluations")]), parse_number(row[t.column("steps")]));
+  }
+  EXPECT_NE(out.find("per rhs evaluation"), std::string::npos) << out;
 }
 
 TEST_F(StudyCli, BadInputIsExitTwo) {
