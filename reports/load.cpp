@@ -131,12 +131,11 @@ std::string LoadResult::table() const {
 }
 
 std::string LoadResult::csv() const {
-  CsvText csv{"config", "sim_time_s", "mean_run_s",     "std_run_s",
-              "init_s", "realtime_factor", "steps", "rhs_evaluations"};
+  // The columns issue 7 specifies, no more (the step counts are in the table on stdout).
+  CsvText csv{"config", "sim_time_s", "mean_run_s", "std_run_s", "init_s", "realtime_factor"};
   for (const auto& r : rows) {
     csv.text(r.config).number(r.sim_time_s).number(r.mean_run_s).number(r.std_run_s);
     csv.number(r.mean_init_s).number(r.realtime_factor);
-    csv.number(static_cast<double>(r.steps)).number(static_cast<double>(r.rhs_evaluations));
     csv.end_row();
   }
   return csv.str();

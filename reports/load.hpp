@@ -42,8 +42,7 @@ struct LoadResult {
   double delta_load_per_rhs_percent = 0;
   /// Table 1 as text (stdout).
   std::string table() const;
-  /// load.csv: config, sim_time_s, mean_run_s, std_run_s, init_s, realtime_factor, steps,
-  /// rhs_evaluations.
+  /// load.csv: config, sim_time_s, mean_run_s, std_run_s, init_s, realtime_factor.
   std::string csv() const;
 };
 

@@ -403,18 +403,25 @@ TEST_F(StudyCli, LoadTable) {
   const CsvTable t = parse_csv(read_text(dir / "load.csv"), "load.csv");
   EXPECT_EQ(dump_json(Json(t.header)),
             dump_json(Json(std::vector<std::string>{"config", "sim_time_s", "mean_run_s", "std_run_s",
-                                                    "init_s", "realtime_factor", "steps",
-                                                    "rhs_evaluations"})));
+                                                    "init_s", "realtime_factor"})));
   ASSERT_EQ(t.rows.size(), 2u);
   EXPECT_EQ(t.rows[0][0], "off");
   EXPECT_EQ(t.rows[1][0], "all");
   EXPECT_GT(parse_number(t.rows[1][t.column("realtime_factor")]), 0.0);
-  // Some steps, and at least one rhs evaluation (a Newton iteration) per step.
-  for (const auto& row : t.rows) {
-    EXPECT_GE(parse_number(row[t.column("steps")]), 1.0);
-    EXPECT_GE(parse_number(row[t.column("rhs_evaluations")]), parse_number(row[t.column("steps")]));
-  }
   EXPECT_NE(out.find("per rhs evaluation"), std::string::npos) << out;
+  // The run rows end with CVODE's steps and rhs evaluations: some steps, at least one
+  // evaluation (a Newton iteration) per step.
+  for (const char* label : {"wake off   2 s", "wake on    2 s"}) {
+    const std::size_t at = out.find(label);
+    ASSERT_NE(at, std::string::npos) << out;
+    std::istringstream line(out.substr(at, out.find('\n', at) - at));
+    std::vector<std::string> words;
+    for (std::string w; line >> w;) words.push_back(w);
+    ASSERT_GE(words.size(), 2u) << out;
+    const long steps = std::stol(words[words.size() - 2]), rhs = std::stol(words.back());
+    EXPECT_GE(steps, 1) << out;
+    EXPECT_GE(rhs, steps) << out;
+  }
 }
 
 TEST_F(StudyCli, BadInputIsExitTwo) {
