@@ -8,13 +8,11 @@
 // (rigid-body integrators, eigenvalues near 0, coalescing modes) where a modal expansion
 // (V (jw - Lambda)^-1 V^-1) fails.  Cost O(n^3) per frequency: for n <= 22 states and a few hundred
 // frequencies this is well below a millisecond, so speed buys nothing here.
-// kHessenberg (faster option for large n or dense grids): A is balanced once by a diagonal G of
-// exact powers of two (G^-1 A G, B -> G^-1 B, C -> C G; H unchanged) and reduced once to upper
-// Hessenberg form T = Q^T (G^-1 A G) Q; per frequency (jw I - T) X = Q^T G^-1 B is solved by
-// Hessenberg-structured elimination with partial pivoting (O(n^2) per frequency and input) and
-// H = C G Q X + D.  Also backward stable, but the orthogonal reduction spreads a NORMWISE error
-// eps*|A| over all entries: on a lightly damped 4th-order cascade (zeta 0.05/0.1) the measured
-// relative error was ~2e-12 against ~2e-15 for kDenseLu, hence not the default.
+// kHessenberg (faster option for large n or dense grids): linearize::HessenbergResponse
+// (linearize/transfer.hpp, which also serves the condensation's mismatch check): one balancing
+// and Hessenberg reduction, then O(n^2) per frequency and input.  Also backward stable, but with
+// a NORMWISE error: on a lightly damped 4th-order cascade (zeta 0.05/0.1) the measured relative
+// error was ~2e-12 against ~2e-15 for kDenseLu, hence not the default.
 // If jw is exactly an eigenvalue of A (e.g. w = 0 with a free integrator) the result is
 // non-finite (inf/NaN) at that frequency.
 //
