@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -138,6 +139,7 @@ void validate_options(int n, const OdeOptions& o) {
 struct EigenDenseLu {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   Eigen::VectorXd rhs;
+  bool factored = false;  ///< a successful setup since the last failed one
   sunindextype last_flag = 0;
 };
 
@@ -157,6 +159,7 @@ int eigen_lu_initialize(SUNLinearSolver s) {
 }
 int eigen_lu_setup(SUNLinearSolver s, SUNMatrix a) {
   EigenDenseLu& c = content_of(s);
+  c.factored = false;
   const sunindextype n = SUNDenseMatrix_Rows(a);
   if (SUNDenseMatrix_Columns(a) != n) return finish(c, SUNLS_ILL_INPUT);
   try {
@@ -170,12 +173,14 @@ int eigen_lu_setup(SUNLinearSolver s, SUNMatrix a) {
       return SUNLS_LUFACT_FAIL;
     }
   }
+  c.factored = true;
   return finish(c, SUNLS_SUCCESS);
 }
 int eigen_lu_solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   EigenDenseLu& c = content_of(s);
   const Eigen::Index n = c.lu.matrixLU().rows();
-  if (N_VGetLength(x) != n || N_VGetLength(b) != n) return finish(c, SUNLS_ILL_INPUT);
+  if (!c.factored || N_VGetLength(x) != n || N_VGetLength(b) != n)
+    return finish(c, SUNLS_ILL_INPUT);  // CVODE always sets up first; never a stale factor
   try {
     c.rhs = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(b), n);  // x and b may alias
     Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(x), n) = c.lu.solve(c.rhs);
@@ -204,10 +209,10 @@ SUNLinearSolver make_eigen_dense_lu(sunindextype n, SUNContext ctx) {
   s->ops->lastflag = eigen_lu_last_flag;
   s->ops->free = eigen_lu_free;
   try {
-    auto* c = new EigenDenseLu;
+    auto c = std::make_unique<EigenDenseLu>();
     c->lu = Eigen::PartialPivLU<Eigen::MatrixXd>(static_cast<Eigen::Index>(n));
     c->rhs.resize(static_cast<Eigen::Index>(n));
-    s->content = c;
+    s->content = c.release();
   } catch (...) {
     SUNLinSolFreeEmpty(s);
     return nullptr;

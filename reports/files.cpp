@@ -63,8 +63,12 @@ std::string read_text(const fs::path& path) {
   std::string text(static_cast<std::size_t>(size), '\0');
   in.seekg(0);
   in.read(text.data(), static_cast<std::streamsize>(size));
-  if (in.gcount() != static_cast<std::streamsize>(size))
-    throw std::invalid_argument(path.string() + ": cannot read (short read)");
+  if (in.gcount() != static_cast<std::streamsize>(size)) {
+    // Fewer bytes than the size said (a sysfs or procfs file): keep them and read on to the end.
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    in.clear();
+    text.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   return text;
 }
 

@@ -10,7 +10,7 @@
 // locus at each detail speed (re-trims warm-started along the activation, from the wake-off trim
 // at that speed). Warm-start chains never cross a unit, so no result depends on the split. The
 // --jobs workers are forked once, after the case is loaded; the parent hands out units longest
-// first over a socket pair, a worker computes one, writes it to configs/<config>.<unit>.json
+// first over a socket pair, a worker computes one, writes it to configs/<config>.<unit>.cbor
 // atomically, reports back and gets the next (each worker computes the loci's start trims
 // itself on first need: locus_start_trims, bitwise the "off" sweep's); the parent hands the
 // worker its next unit before it reads the finished unit's file, and when the last unit of a

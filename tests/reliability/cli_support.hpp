@@ -129,6 +129,9 @@ inline std::string incomplete_files(const fs::path& dir) {
     const std::string text = reports::read_text(p);
     if (f.ends_with(".json")) {
       if (!nlohmann::json::accept(text)) problems += f + ": JSON does not parse\n";
+    } else if (f.ends_with(".cbor")) {  // a --jobs unit file left by an interrupt
+      if (nlohmann::json::from_cbor(text, true, false).is_discarded())
+        problems += f + ": CBOR does not parse\n";
     } else if (f.ends_with(".csv")) {
       try {
         (void)reports::parse_csv(text, f);

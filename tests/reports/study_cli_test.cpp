@@ -386,6 +386,9 @@ TEST_F(StudyCli, InterruptLeavesOnlyCompleteFiles) {
     if (f.ends_with(".json")) {
       EXPECT_TRUE(Json::accept(text)) << f;
     }
+    if (f.ends_with(".cbor")) {  // a unit file of the interrupted --jobs run
+      EXPECT_FALSE(Json::from_cbor(text, true, false).is_discarded()) << f;
+    }
     if (f.ends_with(".csv")) {
       EXPECT_NO_THROW(parse_csv(text, f)) << f;
     }
