@@ -53,22 +53,19 @@ int remove_stale_partials(const fs::path& folder) {
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::invalid_argument(path.string() + ": cannot read");
-  // One read of the whole file (a character iterator cost as much as parsing the result); a
-  // stream with no size (a pipe) is read to its end.
-  const std::streamoff size = in.seekg(0, std::ios::end) ? std::streamoff(in.tellg()) : -1;
-  if (size < 0) {
-    in.clear();
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  }
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.seekg(0);
-  in.read(text.data(), static_cast<std::streamsize>(size));
-  if (in.gcount() != static_cast<std::streamsize>(size)) {
-    // Fewer bytes than the size said (a sysfs or procfs file): keep them and read on to the end.
+  // One read of the size the file reports (a character iterator cost as much as parsing the
+  // result), then whatever that size did not cover: all of a pipe (no size), the rest of a
+  // sysfs or procfs file (which may report more or fewer bytes than it holds).
+  std::string text;
+  const std::streamoff size = in.seekg(0, std::ios::end) ? std::streamoff(in.tellg()) : 0;
+  if (size > 0) {
+    text.resize(static_cast<std::size_t>(size));
+    in.seekg(0);
+    in.read(text.data(), static_cast<std::streamsize>(size));
     text.resize(static_cast<std::size_t>(in.gcount()));
-    in.clear();
-    text.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
+  in.clear();
+  text.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   return text;
 }
 

@@ -8,13 +8,25 @@
 
 namespace heliwake::reports {
 
-std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+namespace {
+
+/// Appends the shortest round-trip text of a finite double, or of an integer (std::to_chars).
+template <class Number>
+void append_number(Number v, std::string& out) {
   char buf[64];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
   if (res.ec != std::errc()) throw std::logic_error("format_number: to_chars failed");
-  return std::string(buf, res.ptr);
+  out.append(buf, res.ptr);
+}
+
+}  // namespace
+
+std::string format_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  std::string s;
+  append_number(v, s);
+  return s;
 }
 
 Json json_number(double v) {
@@ -36,20 +48,6 @@ double number_from_json(const Json& j) {
 namespace {
 
 bool is_scalar(const Json& j) { return !j.is_array() && !j.is_object(); }
-
-void append_double(double v, std::string& out) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  if (res.ec != std::errc()) throw std::logic_error("format_number: to_chars failed");
-  out.append(buf, res.ptr);
-}
-
-template <class Integer>
-void append_integer(Integer v, std::string& out) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, res.ptr);
-}
 
 /// A string exactly as nlohmann's dump() writes it: printable ASCII other than '"' and '\\' is
 /// copied as is, anything else goes through nlohmann's escaping (and UTF-8 check).
@@ -73,7 +71,7 @@ void dump_scalar(const Json& j, std::string& out) {
       if (v == 0.0 && std::signbit(v)) {
         out += "-0.0";  // "-0" would parse back as the integer 0 and lose the sign
       } else if (std::isfinite(v)) {
-        append_double(v, out);
+        append_number(v, out);
       } else {
         out += '"';
         out += format_number(v);
@@ -82,10 +80,10 @@ void dump_scalar(const Json& j, std::string& out) {
       break;
     }
     case Json::value_t::number_integer:
-      append_integer(j.get<Json::number_integer_t>(), out);
+      append_number(j.get<Json::number_integer_t>(), out);
       break;
     case Json::value_t::number_unsigned:
-      append_integer(j.get<Json::number_unsigned_t>(), out);
+      append_number(j.get<Json::number_unsigned_t>(), out);
       break;
     case Json::value_t::string:
       append_string(j.get_ref<const std::string&>(), out);
