@@ -20,6 +20,13 @@ RotorLoads rotor_loads(const RotorParams& rotor, const HubMotion& hub, const Fla
   const std::size_t n_psi = rotor.azimuth_cos.size();
   const std::size_t n_r = rotor.radial_x.size();
   const double half_rho_c = 0.5 * hub.density * rotor.chord;
+  // Loop invariants in locals: the element writes (through `elements`) could otherwise alias
+  // the rotor's fields, and the compiler would reload them at every element.
+  const bool small_angle = rotor.small_angle;
+  const double twist = rotor.twist;
+  const double* const radial_x = rotor.radial_x.data();
+  const double* const radial_w = rotor.radial_w.data();
+  const unsigned char* const radial_lifting = rotor.radial_lifting.data();
 
   RotorLoads out;
   Vec3 force = Vec3::Zero();
@@ -39,7 +46,10 @@ RotorLoads rotor_loads(const RotorParams& rotor, const HubMotion& hub, const Fla
     const double beta = flap.beta0 + flap.beta1c * c + flap.beta1s * s;
     const double beta_dot = flap.beta0_dot + (flap.beta1c_dot + rotor.omega * flap.beta1s) * c +
                             (flap.beta1s_dot - rotor.omega * flap.beta1c) * s;
-    const double cb = std::cos(beta), sb = std::sin(beta);
+    // An unflapped blade (the tail rotor: beta = +-0) needs no sincos: cos(+-0) = 1 and
+    // sin(+-0) = +-0 exactly.
+    const double cb = beta == 0.0 ? 1.0 : std::cos(beta);
+    const double sb = beta == 0.0 ? beta : std::sin(beta);
     const Vec3 e_r(-c, s, 0.0);
     const Vec3 e_t(s, c, 0.0);
     const Vec3 e_s(cb * e_r.x(), cb * e_r.y(), -sb);
@@ -58,15 +68,15 @@ RotorLoads rotor_loads(const RotorParams& rotor, const HubMotion& hub, const Fla
 
     double sum_t = 0.0, sum_n = 0.0, sum_rt = 0.0, sum_rn = 0.0;
     for (std::size_t k = 0; k < n_r; ++k) {
-      const double x = rotor.radial_x[k];
+      const double x = radial_x[k];
       const double r = x * R;
       const double U_T = ut0 + ut1 * x;
       const double U_P = up0 + up1 * x;
-      const double theta = theta_psi + rotor.twist * x;
-      const bool lifting = rotor.radial_lifting[k] != 0;
+      const double theta = theta_psi + twist * x;
+      const bool lifting = radial_lifting[k] != 0;
       double F_t = 0, F_n = 0;
       double alpha_el = 0, cl_el = 0, cd_el = 0;
-      if (rotor.small_angle) {
+      if (small_angle) {
         // Classical linear theory: cl = a0 alpha, small inflow angle, normal force ~ lift.
         const double phi = U_P / U_T;
         const double cl = lifting ? rotor.lift_slope * (theta + phi) : 0.0;
@@ -101,7 +111,7 @@ RotorLoads rotor_loads(const RotorParams& rotor, const HubMotion& hub, const Fla
         e.cd = cd_el;
         e.force_per_span_H = F_t * e_t + F_n * e_n;
       }
-      const double w = rotor.radial_w[k] * R;  // dr
+      const double w = radial_w[k] * R;  // dr
       sum_t += w * F_t;
       sum_n += w * F_n;
       sum_rt += w * r * F_t;
