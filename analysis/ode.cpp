@@ -1,5 +1,7 @@
 #include "analysis/ode.hpp"
 
+#include "analysis/eigen_dense_lu.hpp"
+
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
@@ -198,6 +200,10 @@ int eigen_lu_free(SUNLinearSolver s) {
   return SUNLS_SUCCESS;
 }
 
+}  // namespace
+
+namespace detail {
+
 SUNLinearSolver make_eigen_dense_lu(sunindextype n, SUNContext ctx) {
   SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
   if (s == nullptr) return nullptr;
@@ -220,7 +226,7 @@ SUNLinearSolver make_eigen_dense_lu(sunindextype n, SUNContext ctx) {
   return s;
 }
 
-}  // namespace
+}  // namespace detail
 
 struct OdeIntegrator::Impl {
   int n;
@@ -383,7 +389,7 @@ OdeIntegrator::OdeIntegrator(int n, OdeOptions options) {
     // Jacobian function is set, so CVODE builds it by internal difference quotients.
     s.jac.reset(SUNDenseMatrix(n, n, ctx));
     if (!s.jac) throw std::runtime_error("OdeIntegrator: SUNDenseMatrix failed");
-    s.linear_solver.reset(make_eigen_dense_lu(n, ctx));
+    s.linear_solver.reset(detail::make_eigen_dense_lu(n, ctx));
     if (!s.linear_solver) throw std::runtime_error("OdeIntegrator: the dense LU solver failed");
     check_setup(CVodeSetLinearSolver(mem, s.linear_solver.get(), s.jac.get()),
                 "CVodeSetLinearSolver");

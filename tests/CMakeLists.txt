@@ -28,3 +28,5 @@ endforeach()
 # Bad-input battery, failing points, interrupted runs and fuzz regressions (docs/reliability.md):
 # through the executable, with the reports library's CSV/JSON readers.
 heliwake_module_tests(reliability LIBS heliwake_reports)
+# The analysis tests drive the CVODE linear solver directly, with SUNDIALS's own as reference.
+target_link_libraries(test_analysis PRIVATE SUNDIALS::cvode)
