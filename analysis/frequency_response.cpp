@@ -120,18 +120,9 @@ FrequencyResponse frequency_response(const Eigen::MatrixXd& a, const Eigen::Matr
   if (options.method == FrequencyResponseMethod::kHessenberg)
     hessenberg.emplace(a, b, c, dd);
 
-  const Eigen::MatrixXcd dc = dd.cast<Complex>();
   for (Eigen::Index k = 0; k < nw; ++k) {
-    const Complex jw(0.0, omega_rad_s(k));
-    Eigen::MatrixXcd h = dc;
-    if (hessenberg) {
-      h = (*hessenberg)(omega_rad_s(k));
-    } else if (n > 0) {
-      Eigen::MatrixXcd shifted = -a.cast<Complex>();
-      shifted.diagonal().array() += jw;
-      const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(shifted);
-      h += c.cast<Complex>() * lu.solve(b.cast<Complex>());
-    }
+    const Eigen::MatrixXcd h = hessenberg ? (*hessenberg)(omega_rad_s(k))
+                                          : linearize::dense_response(a, b, c, dd, omega_rad_s(k));
     for (Eigen::Index o = 0; o < p; ++o)
       for (Eigen::Index i = 0; i < m; ++i)
         out.channels[static_cast<std::size_t>(o * m + i)].value(k) =

@@ -122,14 +122,7 @@ double max_abs_eigenvalue(const Eigen::MatrixXd& a, bool want_min) {
 
 Eigen::MatrixXcd frequency_response(const LinearModel& m, double omega) {
   validate(m);
-  const Eigen::Index nx = m.state_count();
-  Eigen::MatrixXcd h = m.D.cast<std::complex<double>>();
-  if (nx == 0) return h;
-  Eigen::MatrixXcd s = -m.A.cast<std::complex<double>>();
-  s.diagonal().array() += std::complex<double>(0.0, omega);
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(s);
-  h += m.C.cast<std::complex<double>>() * lu.solve(m.B.cast<std::complex<double>>());
-  return h;
+  return dense_response(m.A, m.B, m.C, m.D, omega);
 }
 
 Eigen::MatrixXd dc_gain(const LinearModel& m) {

@@ -1,6 +1,7 @@
 #include "linearize/transfer.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -73,6 +74,18 @@ HessenbergResponse::HessenbergResponse(const Eigen::MatrixXd& a, const Eigen::Ma
   const Eigen::MatrixXd q = hess.matrixQ();
   bq_ = q.transpose() * (g.cwiseInverse().asDiagonal() * b);
   cq_ = (c * g.asDiagonal()) * q;
+}
+
+Eigen::MatrixXcd dense_response(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                const Eigen::MatrixXd& c, const Eigen::MatrixXd& d, double omega) {
+  using Complex = std::complex<double>;
+  Eigen::MatrixXcd h = d.cast<Complex>();
+  if (a.rows() == 0) return h;
+  Eigen::MatrixXcd shifted = -a.cast<Complex>();
+  shifted.diagonal().array() += Complex(0.0, omega);
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(shifted);
+  h += c.cast<Complex>() * lu.solve(b.cast<Complex>());
+  return h;
 }
 
 Eigen::MatrixXcd HessenbergResponse::operator()(double omega) const {

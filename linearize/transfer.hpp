@@ -1,7 +1,11 @@
 #pragma once
-// Frequency response of a real state-space model over many frequencies, and the diagonal
-// balancing it uses (shared by linearize's frequency-mismatch check and analysis's Bode
-// responses, analysis/frequency_response.hpp).
+// Frequency response of a real state-space model, H(jw) = C (jw I - A)^-1 B + D: by a dense LU
+// at one frequency (dense_response), or over many frequencies from one reduction
+// (HessenbergResponse), with the diagonal balancing it uses. Shared by linearize's
+// frequency-mismatch check and analysis's Bode responses (analysis/frequency_response.hpp).
+//
+// dense_response: a complex LU with partial pivoting (Eigen::PartialPivLU) of jw I - A as given,
+// then H = C X + D; O(n^3) per frequency, backward error ~eps |jw I - A|.
 //
 // HessenbergResponse: A is balanced once by a diagonal G of exact powers of two (G^-1 A G,
 // B -> G^-1 B, C -> C G; H unchanged) and reduced once to upper Hessenberg form
@@ -21,6 +25,11 @@ namespace heliwake::linearize {
 /// row and column 1-norms (Parlett-Reinsch balancing without permutations). Rows/columns whose
 /// off-diagonal part is zero keep scale 1.
 Eigen::VectorXd balancing_scale(const Eigen::MatrixXd& a);
+
+/// H(jw), p x m, by a dense complex LU of jw I - A (A n x n, B n x m, C p x n, D p x m; sizes
+/// are the caller's to check). Non-finite if jw is an eigenvalue of A.
+Eigen::MatrixXcd dense_response(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                const Eigen::MatrixXd& c, const Eigen::MatrixXd& d, double omega);
 
 class HessenbergResponse {
  public:
