@@ -1,6 +1,7 @@
 #include "analysis/ode.hpp"
 
 #include "analysis/eigen_dense_lu.hpp"
+#include "analysis/sundials_handles.hpp"
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
@@ -24,41 +25,12 @@
 namespace heliwake::analysis {
 namespace {
 
-// ---- RAII owners for the SUNDIALS handles ------------------------------------------------
-struct ContextDeleter {
-  void operator()(std::remove_pointer_t<SUNContext> * ctx) const noexcept {
-    SUNContext handle = ctx;
-    SUNContext_Free(&handle);
-  }
-};
-struct VectorDeleter {
-  void operator()(std::remove_pointer_t<N_Vector> * v) const noexcept { N_VDestroy(v); }
-};
-struct MatrixDeleter {
-  void operator()(std::remove_pointer_t<SUNMatrix> * m) const noexcept { SUNMatDestroy(m); }
-};
-struct LinearSolverDeleter {
-  void operator()(std::remove_pointer_t<SUNLinearSolver> * ls) const noexcept {
-    SUNLinSolFree(ls);
-  }
-};
-struct NonlinearSolverDeleter {
-  void operator()(std::remove_pointer_t<SUNNonlinearSolver> * nls) const noexcept {
-    SUNNonlinSolFree(nls);
-  }
-};
-struct CvodeMemDeleter {
-  void operator()(void* mem) const noexcept { CVodeFree(&mem); }
-};
-
-using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
-using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
-using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
-using LinearSolverPtr =
-    std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
-using NonlinearSolverPtr =
-    std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter>;
-using CvodeMemPtr = std::unique_ptr<void, CvodeMemDeleter>;
+using detail::ContextPtr;
+using detail::CvodeMemPtr;
+using detail::LinearSolverPtr;
+using detail::MatrixPtr;
+using detail::NonlinearSolverPtr;
+using detail::VectorPtr;
 
 std::string format_double(double v) {
   std::ostringstream os;
@@ -180,9 +152,9 @@ int eigen_lu_setup(SUNLinearSolver s, SUNMatrix a) {
 }
 int eigen_lu_solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   EigenDenseLu& c = content_of(s);
+  if (!c.factored) return finish(c, SUNLS_ILL_INPUT);  // CVODE always sets up first; never a stale factor
   const Eigen::Index n = c.lu.matrixLU().rows();
-  if (!c.factored || N_VGetLength(x) != n || N_VGetLength(b) != n)
-    return finish(c, SUNLS_ILL_INPUT);  // CVODE always sets up first; never a stale factor
+  if (N_VGetLength(x) != n || N_VGetLength(b) != n) return finish(c, SUNLS_ILL_INPUT);
   try {
     c.rhs = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(b), n);  // x and b may alias
     Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(x), n) = c.lu.solve(c.rhs);

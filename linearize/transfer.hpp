@@ -1,8 +1,9 @@
 #pragma once
 // Frequency response of a real state-space model, H(jw) = C (jw I - A)^-1 B + D: by a dense LU
 // at one frequency (dense_response), or over many frequencies from one reduction
-// (HessenbergResponse), with the diagonal balancing it uses. Shared by linearize's
-// frequency-mismatch check and analysis's Bode responses (analysis/frequency_response.hpp).
+// (HessenbergResponse), with the diagonal balancing it uses. Used by linearize's
+// frequency_response (dense) and frequency-mismatch check (Hessenberg), and by analysis's Bode
+// responses, either method (analysis/frequency_response.hpp).
 //
 // dense_response: a complex LU with partial pivoting (Eigen::PartialPivLU) of jw I - A as given,
 // then H = C X + D; O(n^3) per frequency, backward error ~eps |jw I - A|.

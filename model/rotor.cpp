@@ -20,8 +20,9 @@ RotorLoads rotor_loads(const RotorParams& rotor, const HubMotion& hub, const Fla
   const std::size_t n_psi = rotor.azimuth_cos.size();
   const std::size_t n_r = rotor.radial_x.size();
   const double half_rho_c = 0.5 * hub.density * rotor.chord;
-  // Loop invariants in locals: the element writes (through `elements`) could otherwise alias
-  // the rotor's fields, and the compiler would reload them at every element.
+  // The hot loop's invariants in locals: the element writes (through `elements`) could
+  // otherwise alias the rotor's fields, and the compiler would reload them at every element.
+  // (The small-angle branch, a test hook, still reads its constants from `rotor`.)
   const bool small_angle = rotor.small_angle;
   const double twist = rotor.twist;
   const double* const radial_x = rotor.radial_x.data();

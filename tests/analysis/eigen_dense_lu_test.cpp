@@ -4,6 +4,7 @@
 // integration, where an exactly singular I - gamma J cannot be arranged.
 
 #include "analysis/eigen_dense_lu.hpp"
+#include "analysis/sundials_handles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,35 +13,26 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <cmath>
-#include <memory>
 #include <random>
-#include <type_traits>
+#include <stdexcept>
 #include <vector>
 
 namespace heliwake::analysis {
 namespace {
 
-struct Context {
-  SUNContext ctx = nullptr;
-  Context() { SUNContext_Create(nullptr, &ctx); }
-  ~Context() { SUNContext_Free(&ctx); }
-  Context(const Context&) = delete;
-  Context& operator=(const Context&) = delete;
-};
+using detail::ContextPtr;
+using detail::LinearSolverPtr;
+using detail::MatrixPtr;
+using detail::VectorPtr;
 
-struct SolverDeleter {
-  void operator()(std::remove_pointer_t<SUNLinearSolver>* s) const noexcept { SUNLinSolFree(s); }
-};
-struct MatrixDeleter {
-  void operator()(std::remove_pointer_t<SUNMatrix>* m) const noexcept { SUNMatDestroy(m); }
-};
-struct VectorDeleter {
-  void operator()(std::remove_pointer_t<N_Vector>* v) const noexcept { N_VDestroy(v); }
-};
-using SolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter>;
-using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
-using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
+ContextPtr make_context() {
+  SUNContext ctx = nullptr;
+  if (SUNContext_Create(nullptr, &ctx) != 0 || ctx == nullptr)
+    throw std::runtime_error("SUNContext_Create failed");
+  return ContextPtr(ctx);
+}
 
 // Column-major fill, as SUNDenseMatrix stores it.
 void fill(SUNMatrix a, const std::vector<double>& column_major) {
@@ -49,7 +41,8 @@ void fill(SUNMatrix a, const std::vector<double>& column_major) {
 }
 
 TEST(EigenDenseLu, SolvesAsSundialsDenseSolverDoes) {
-  Context f;
+  const ContextPtr context = make_context();  // declared first: freed after every handle
+  SUNContext ctx = context.get();
   constexpr sunindextype n = 22;  // the helicopter model's size
   std::mt19937_64 rng(20261221);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -57,15 +50,16 @@ TEST(EigenDenseLu, SolvesAsSundialsDenseSolverDoes) {
     std::vector<double> m(static_cast<std::size_t>(n * n));
     for (double& v : m) v = u(rng);
     // Both solvers factor in place (SUNDIALS's) or from the matrix (ours): one copy each.
-    MatrixPtr a_ours(SUNDenseMatrix(n, n, f.ctx)), a_ref(SUNDenseMatrix(n, n, f.ctx));
+    MatrixPtr a_ours(SUNDenseMatrix(n, n, ctx)), a_ref(SUNDenseMatrix(n, n, ctx));
     fill(a_ours.get(), m);
     fill(a_ref.get(), m);
-    VectorPtr b(N_VNew_Serial(n, f.ctx)), x_ours(N_VNew_Serial(n, f.ctx)), x_ref(N_VNew_Serial(n, f.ctx));
+    VectorPtr b(N_VNew_Serial(n, ctx)), x_ours(N_VNew_Serial(n, ctx)), x_ref(N_VNew_Serial(n, ctx));
     for (sunindextype i = 0; i < n; ++i) NV_Ith_S(b.get(), i) = u(rng);
 
-    SolverPtr ours(detail::make_eigen_dense_lu(n, f.ctx));
-    SolverPtr ref(SUNLinSol_Dense(x_ref.get(), a_ref.get(), f.ctx));
+    LinearSolverPtr ours(detail::make_eigen_dense_lu(n, ctx));
+    LinearSolverPtr ref(SUNLinSol_Dense(x_ref.get(), a_ref.get(), ctx));
     ASSERT_NE(ours, nullptr);
+    ASSERT_NE(ref, nullptr);
     EXPECT_EQ(SUNLinSolGetType(ours.get()), SUNLINEARSOLVER_DIRECT);
     ASSERT_EQ(SUNLinSolInitialize(ours.get()), SUNLS_SUCCESS);
     ASSERT_EQ(SUNLinSolInitialize(ref.get()), SUNLS_SUCCESS);
@@ -94,19 +88,23 @@ TEST(EigenDenseLu, SolvesAsSundialsDenseSolverDoes) {
 }
 
 TEST(EigenDenseLu, ZeroPivotFailsRecoverablyWithSundialsFlag) {
-  Context f;
+  const ContextPtr context = make_context();  // declared first: freed after every handle
+  SUNContext ctx = context.get();
   constexpr sunindextype n = 3;
-  // Column 2 is a copy of column 1: elimination leaves an exact zero in the last pivot.
-  const std::vector<double> singular{2.0, 1.0, 4.0,  /* column 0 */
-                                     1.0, 3.0, 1.0,  /* column 1 */
-                                     1.0, 3.0, 1.0}; /* column 2 */
-  MatrixPtr a_ours(SUNDenseMatrix(n, n, f.ctx)), a_ref(SUNDenseMatrix(n, n, f.ctx));
+  // Column 2 is a copy of column 1, and every elimination step is exact in binary (multipliers
+  // 1/2 and 1/4, with or without fused multiply-adds), so the last pivot is exactly zero.
+  const std::vector<double> singular{4.0, 2.0, 1.0,    /* column 0 */
+                                     1.0, 2.5, 1.25,   /* column 1 */
+                                     1.0, 2.5, 1.25};  /* column 2 */
+  MatrixPtr a_ours(SUNDenseMatrix(n, n, ctx)), a_ref(SUNDenseMatrix(n, n, ctx));
   fill(a_ours.get(), singular);
   fill(a_ref.get(), singular);
-  VectorPtr b(N_VNew_Serial(n, f.ctx)), x(N_VNew_Serial(n, f.ctx));
+  VectorPtr b(N_VNew_Serial(n, ctx)), x(N_VNew_Serial(n, ctx));
   N_VConst(1.0, b.get());
-  SolverPtr ours(detail::make_eigen_dense_lu(n, f.ctx));
-  SolverPtr ref(SUNLinSol_Dense(x.get(), a_ref.get(), f.ctx));
+  LinearSolverPtr ours(detail::make_eigen_dense_lu(n, ctx));
+  LinearSolverPtr ref(SUNLinSol_Dense(x.get(), a_ref.get(), ctx));
+  ASSERT_NE(ours, nullptr);
+  ASSERT_NE(ref, nullptr);
   ASSERT_EQ(SUNLinSolInitialize(ours.get()), SUNLS_SUCCESS);
   ASSERT_EQ(SUNLinSolInitialize(ref.get()), SUNLS_SUCCESS);
   const int ours_flag = SUNLinSolSetup(ours.get(), a_ours.get());
@@ -127,15 +125,17 @@ TEST(EigenDenseLu, ZeroPivotFailsRecoverablyWithSundialsFlag) {
 }
 
 TEST(EigenDenseLu, RefusesASolveBeforeAnySetup) {
-  Context f;
-  MatrixPtr a(SUNDenseMatrix(2, 2, f.ctx));
-  VectorPtr b(N_VNew_Serial(2, f.ctx)), x(N_VNew_Serial(2, f.ctx));
+  const ContextPtr context = make_context();  // declared first: freed after every handle
+  SUNContext ctx = context.get();
+  MatrixPtr a(SUNDenseMatrix(2, 2, ctx));
+  VectorPtr b(N_VNew_Serial(2, ctx)), x(N_VNew_Serial(2, ctx));
   N_VConst(1.0, b.get());
-  SolverPtr ours(detail::make_eigen_dense_lu(2, f.ctx));
+  LinearSolverPtr ours(detail::make_eigen_dense_lu(2, ctx));
+  ASSERT_NE(ours, nullptr);
   ASSERT_EQ(SUNLinSolInitialize(ours.get()), SUNLS_SUCCESS);
   EXPECT_EQ(SUNLinSolSolve(ours.get(), a.get(), x.get(), b.get(), 0.0), SUNLS_ILL_INPUT);
   // A non-square matrix is refused at setup.
-  MatrixPtr rect(SUNDenseMatrix(2, 3, f.ctx));
+  MatrixPtr rect(SUNDenseMatrix(2, 3, ctx));
   EXPECT_EQ(SUNLinSolSetup(ours.get(), rect.get()), SUNLS_ILL_INPUT);
 }
 
