@@ -161,6 +161,7 @@ NonlinearResponse simulate_nonlinear_input(const model::Aircraft& ac, const trim
     return a;
   };
 
+  model::EvaluationScratch scratch;  // the rhs's wake storage, reused by every evaluation
   OdeIntegrator integrator(model::kStateCount, used);
   Eigen::VectorXd x = trim.x;
   out.t.push_back(0.0);
@@ -176,7 +177,7 @@ NonlinearResponse simulate_nonlinear_input(const model::Aircraft& ac, const trim
       const model::State st = xs;
       const model::Controls u = controls(std::clamp(t, t0 + eps, t1 - eps));
       const model::Evaluation ev =
-          model::evaluate(ac, st, u, trim.environment, activation_at(t, st));
+          model::evaluate(ac, st, u, trim.environment, activation_at(t, st), scratch);
       xd = ev.x_dot;
       return xd.allFinite() ? 0 : 1;
     };

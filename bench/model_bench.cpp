@@ -33,8 +33,9 @@ void evaluate_at_trim(benchmark::State& state, double speed_kt, bool trim_wake_o
   const model::WakeActivation wake = wake_on ? model::WakeActivation::all() : model::WakeActivation::off();
   const trim::TrimResult r =
       trimmed(speed_kt, trim_wake_on ? model::WakeActivation::all() : model::WakeActivation::off());
+  model::EvaluationScratch scratch;  // as every evaluation loop holds one
   for (auto _ : state) {
-    model::Evaluation ev = model::evaluate(bo105(), r.x, r.u, r.environment, wake);
+    model::Evaluation ev = model::evaluate(bo105(), r.x, r.u, r.environment, wake, scratch);
     benchmark::DoNotOptimize(ev);
   }
 }

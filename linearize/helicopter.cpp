@@ -291,6 +291,7 @@ WakeDelayTerms wake_delay_terms(const model::Aircraft& aircraft, const trim::Tri
   const double lambda0 = trim.x[sx::lambda0];
   const model::WakeActivation base = trim.activation;
   const int nc = model::kControlCount;
+  model::EvaluationScratch scratch;
   const Dynamics f = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& v, Eigen::VectorXd& xdot) {
     model::WakeActivation a = base;
     std::array<double, model::kWakeTargetCount> seen{};
@@ -298,7 +299,7 @@ WakeDelayTerms wake_delay_terms(const model::Aircraft& aircraft, const trim::Tri
     for (std::size_t k = 0; k < active.size(); ++k)
       seen[static_cast<std::size_t>(active[k])] = v[nc + static_cast<Eigen::Index>(k)];
     a.wake_lambda0 = seen;
-    xdot = model::evaluate(aircraft, model::State(x), model::Controls(v.head(nc)), env, a).x_dot;
+    xdot = model::evaluate(aircraft, model::State(x), model::Controls(v.head(nc)), env, a, scratch).x_dot;
   };
   const auto m = static_cast<Eigen::Index>(active.size());
   PerturbOptions pd = po;
@@ -365,12 +366,13 @@ HelicopterLinearization linearize_trim(const model::Aircraft& aircraft,
   // 1. Full model: f(x, u) = evaluate(...).x_dot in the frozen environment.
   const model::Environment& env = out.environment;
   const model::WakeActivation& activation = trim.activation;
-  const Dynamics f = [&aircraft, &env, &activation](const Eigen::VectorXd& x,
-                                                    const Eigen::VectorXd& u,
-                                                    Eigen::VectorXd& xdot) {
+  model::EvaluationScratch scratch;
+  const Dynamics f = [&aircraft, &env, &activation, &scratch](const Eigen::VectorXd& x,
+                                                              const Eigen::VectorXd& u,
+                                                              Eigen::VectorXd& xdot) {
     const model::State xs = x;
     const model::Controls us = u;
-    xdot = model::evaluate(aircraft, xs, us, env, activation).x_dot;
+    xdot = model::evaluate(aircraft, xs, us, env, activation, scratch).x_dot;
   };
   PerturbOptions po;
   po.method = options.method;

@@ -125,11 +125,23 @@ constexpr std::array<const char*, kWakeTargetCount> kWakeStage{
     "wake factor and induced velocity (cw)"};
 
 bool finite_loads(const Loads& l) noexcept { return l.force_B.allFinite() && l.moment_B.allFinite(); }
+
+// Whether some wake-affected target is active: the wake is built only then (or for the detail).
+bool wake_needed(const Aircraft& ac, const WakeActivation& activation) noexcept {
+  for (int t = 0; t < kWakeTargetCount; ++t) {
+    const auto ts = static_cast<std::size_t>(t);
+    if (activation.a[ts] > 0.0 && ac.wake_affected[static_cast<std::size_t>(kWakeTargetComponent[ts])])
+      return true;
+  }
+  return false;
+}
 }  // namespace
 
 namespace {
+// `scratch` may be null only when the wake is not built (wake_needed false, no detail).
 Evaluation evaluate_impl(const Aircraft& ac, const State& x, const Controls& u, const Environment& env,
-                         const WakeActivation& activation, EvaluationDetail* detail) noexcept {
+                         const WakeActivation& activation, EvaluationScratch* scratch,
+                         EvaluationDetail* detail) noexcept {
   Evaluation ev;
   // Names the first stage with a non-finite output (model/fp_check.hpp).
   const auto check = [&ev](bool finite, const char* stage) {
@@ -174,21 +186,14 @@ Evaluation evaluate_impl(const Aircraft& ac, const State& x, const Controls& u, 
   // active, or for evaluate_detail(); weight w = a * f per target.
   std::array<double, kWakeTargetCount> weight{};
   std::array<Vec3, kWakeTargetCount> induced_B{};
-  bool any_active = false;
-  for (int t = 0; t < kWakeTargetCount; ++t) {
-    const auto ts = static_cast<std::size_t>(t);
-    any_active = any_active || (activation.a[ts] > 0.0 &&
-                                ac.wake_affected[static_cast<std::size_t>(kWakeTargetComponent[ts])]);
-  }
-  if (any_active || detail != nullptr) {
+  if (wake_needed(ac, activation) || detail != nullptr) {
     const WakeFrame frame = wake_frame(mr, flap, x[sx::lambda0], v_air_B, omega_B);
     const TppTransform& tpp = frame.tpp;
-    // Per-thread scratch: a WakeGeometry is ~25 kB of fixed storage, and constructing two per
-    // call zeroed 50 kB (a memset that was 2 % of a wake-on evaluation). build_wake overwrites
-    // every field it reads back (count, step, the valid stations).
-    thread_local WakeGeometry local_wake;
-    thread_local WakeGeometry delayed_wake;
-    WakeGeometry& current_wake = detail != nullptr ? detail->wake : local_wake;
+    // The wake is built in the caller's scratch (evaluation loops keep one: zeroing a fresh
+    // 50 kB per call was 2 % of a wake-on evaluation). build_wake overwrites every field it
+    // reads back (count, step, the valid stations), so the scratch's history does not matter.
+    WakeGeometry& delayed_wake = scratch->delayed_wake;
+    WakeGeometry& current_wake = detail != nullptr ? detail->wake : scratch->wake;
     build_wake(frame.flow, ac.wake.options, current_wake);
     // With a transport delay each target sees the wake of its own (delayed) inflow.
     for (int t = 0; t < kWakeTargetCount; ++t) {
@@ -409,8 +414,15 @@ Evaluation evaluate_impl(const Aircraft& ac, const State& x, const Controls& u, 
 }  // namespace
 
 Evaluation evaluate(const Aircraft& ac, const State& x, const Controls& u, const Environment& env,
+                    const WakeActivation& activation, EvaluationScratch& scratch) noexcept {
+  return evaluate_impl(ac, x, u, env, activation, &scratch, nullptr);
+}
+
+Evaluation evaluate(const Aircraft& ac, const State& x, const Controls& u, const Environment& env,
                     const WakeActivation& activation) noexcept {
-  return evaluate_impl(ac, x, u, env, activation, nullptr);
+  if (!wake_needed(ac, activation)) return evaluate_impl(ac, x, u, env, activation, nullptr, nullptr);
+  EvaluationScratch scratch;
+  return evaluate_impl(ac, x, u, env, activation, &scratch, nullptr);
 }
 
 Evaluation evaluate_detail(const Aircraft& ac, const State& x, const Controls& u,
@@ -418,7 +430,8 @@ Evaluation evaluate_detail(const Aircraft& ac, const State& x, const Controls& u
                            EvaluationDetail& detail) {
   detail.main_rotor_elements.resize(ac.main_rotor.azimuth_cos.size() * ac.main_rotor.radial_x.size());
   detail.tail_rotor_elements.resize(ac.tail_rotor.azimuth_cos.size() * ac.tail_rotor.radial_x.size());
-  return evaluate_impl(ac, x, u, env, activation, &detail);
+  EvaluationScratch scratch;  // its delayed wake (the current one is the detail's)
+  return evaluate_impl(ac, x, u, env, activation, &scratch, &detail);
 }
 
 std::array<double, kWakeTargetCount> wake_transport_delays(const Aircraft& ac, const State& x,

@@ -90,8 +90,24 @@ struct EvaluationDetail {
   std::array<Vec3, kWakeTargetCount> induced_B{};
 };
 
+/// Working storage of evaluate(): the wake geometries it builds (about 25 kB each, fixed
+/// storage). Every call overwrites what it reads back, so nothing carries from one call to the
+/// next and the result does not depend on the scratch's history. A caller that evaluates in a
+/// loop keeps one (one per thread: it is written by every call) and saves zeroing 50 kB per
+/// wake-on evaluation.
+struct EvaluationScratch {
+  WakeGeometry wake;          ///< the wake of the current inflow
+  WakeGeometry delayed_wake;  ///< a target's wake from its delayed inflow (WakeActivation::wake_lambda0)
+};
+
 /// Evaluates the state derivative and the component loads. Body and flap accelerations are
-/// solved together (mass-matrix form M x_dot = F; DESIGN.md §3.3).
+/// solved together (mass-matrix form M x_dot = F; DESIGN.md §3.3). The wake, when some target is
+/// active, is built in `scratch`.
+Evaluation evaluate(const Aircraft& aircraft, const State& x, const Controls& u,
+                    const Environment& env, const WakeActivation& activation,
+                    EvaluationScratch& scratch) noexcept;
+
+/// The same, with its own scratch (made only when the wake is needed): for single evaluations.
 Evaluation evaluate(const Aircraft& aircraft, const State& x, const Controls& u,
                     const Environment& env, const WakeActivation& activation) noexcept;
 

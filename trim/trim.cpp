@@ -129,12 +129,13 @@ TrimResult Trimmer::solve(const FlightCondition& c, const model::WakeActivation&
   problem.f_scale[15] = 0.01 * ac.tail_rotor.omega;
 
   long evaluations = 0;
+  model::EvaluationScratch scratch;
   problem.residual = [&](const Eigen::VectorXd& z, Eigen::VectorXd& f) {
     State x;
     model::Controls u;
     model::Environment env;
     assemble(ac, c, z, x, u, env);
-    const model::Evaluation ev = model::evaluate(ac, x, u, env, activation);
+    const model::Evaluation ev = model::evaluate(ac, x, u, env, activation, scratch);
     ++evaluations;
     f.resize(n);
     for (std::size_t k = 0; k < kEquationStates.size(); ++k)

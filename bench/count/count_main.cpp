@@ -27,6 +27,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -44,10 +45,14 @@ model::WakeActivation activation(const std::string& name) {
   return model::WakeActivation::off();
 }
 
+// The scratch is the caller's, as in every evaluation loop (made outside the counted function:
+// its one-off zeroing is not an evaluation's cost).
 __attribute__((noinline)) double count_evaluate(const model::Aircraft& ac, const trim::TrimResult& r,
-                                                const model::WakeActivation& wake, int calls) {
+                                                const model::WakeActivation& wake, int calls,
+                                                model::EvaluationScratch& scratch) {
   double sum = 0.0;
-  for (int i = 0; i < calls; ++i) sum += model::evaluate(ac, r.x, r.u, r.environment, wake).x_dot.squaredNorm();
+  for (int i = 0; i < calls; ++i)
+    sum += model::evaluate(ac, r.x, r.u, r.environment, wake, scratch).x_dot.squaredNorm();
   return sum;
 }
 
@@ -94,7 +99,8 @@ int main(int argc, char** argv) {
     c.airspeed_m_s = std::atof(args[1].c_str()) * 0.5144444444444445;
     const trim::TrimResult r = trimmer.solve(c, activation(args[2]));
     const int calls = args.size() == 5 ? std::atoi(args[4].c_str()) : 100;
-    const double sum = count_evaluate(ac, r, activation(args[3]), calls);
+    const auto scratch = std::make_unique<model::EvaluationScratch>();
+    const double sum = count_evaluate(ac, r, activation(args[3]), calls, *scratch);
     std::printf("%d evaluations at %s kt (trim wake %s, evaluation wake %s), checksum %.6g\n", calls,
                 args[1].c_str(), args[2].c_str(), args[3].c_str(), sum);
     return 0;

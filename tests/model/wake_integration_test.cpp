@@ -136,6 +136,35 @@ TEST(Evaluate, NoHeapAllocationOnTheHotPath) {
   EXPECT_TRUE(ev.x_dot.allFinite());
 }
 
+TEST(Evaluate, ScratchCarriesNothingBetweenCalls) {
+  // A reused scratch gives the bits of a fresh evaluation, whatever it held: here the wakes of
+  // another state (a faster one, with more stations immersed), of a delayed inflow and of a
+  // shorter wake (fewer steps, so stale stations lie beyond the valid ones).
+  const OperatingPoint pt = low_speed_point();
+  const Aircraft& ac = bo105();
+  const Evaluation fresh = evaluate(ac, pt.x, pt.u, pt.environment, WakeActivation::all());
+  EvaluationScratch scratch;
+  State fast = pt.x;
+  fast[sx::u] = 30.0;
+  WakeActivation delayed = WakeActivation::all();
+  delayed.wake_lambda0.emplace();
+  delayed.wake_lambda0->fill(1.3 * pt.x[sx::lambda0]);
+  (void)evaluate(ac, fast, pt.u, pt.environment, delayed, scratch);
+  Aircraft coarse = ac;
+  coarse.wake.options.steps = 5;
+  (void)evaluate(coarse, pt.x, pt.u, pt.environment, WakeActivation::all(), scratch);
+  const Evaluation reused = evaluate(ac, pt.x, pt.u, pt.environment, WakeActivation::all(), scratch);
+  for (int i = 0; i < kStateCount; ++i) EXPECT_EQ(reused.x_dot[i], fresh.x_dot[i]) << kStateTable[i].name;
+  for (std::size_t c = 0; c < fresh.components.size(); ++c) {
+    EXPECT_EQ(reused.components[c].factor, fresh.components[c].factor) << c;
+    EXPECT_EQ(reused.components[c].loads.force_B, fresh.components[c].loads.force_B) << c;
+  }
+  // The shorter wake is a different model: it must differ, or the check above proves nothing
+  // about stale stations.
+  const Evaluation short_wake = evaluate(coarse, pt.x, pt.u, pt.environment, WakeActivation::all());
+  EXPECT_NE(short_wake.x_dot, fresh.x_dot);
+}
+
 TEST(Evaluate, ThreadSafeAndDeterministic) {
   // Two threads evaluating concurrently give the same bits as a serial call.
   const OperatingPoint pt = low_speed_point();
