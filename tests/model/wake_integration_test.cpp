@@ -126,43 +126,68 @@ TEST(WakeIntegration, MeshWithANonFiniteVertexGetsNoBlocks) {
 }
 
 TEST(Evaluate, NoHeapAllocationOnTheHotPath) {
-  // evaluate() with every wake target active must not allocate (fixed-size types, per-thread wake scratch).
+  // evaluate() with every wake target active must not allocate (fixed-size types; the wake is
+  // built in the scratch), with the caller's scratch as evaluation loops pass it and without.
   const OperatingPoint pt = low_speed_point();
   const Aircraft& ac = bo105();
-  (void)evaluate(ac, pt.x, pt.u, pt.environment, WakeActivation::all());  // warm-up
+  EvaluationScratch scratch;
+  (void)evaluate(ac, pt.x, pt.u, pt.environment, WakeActivation::all());  // warm-up (statics of libm etc.)
   const long before = heliwake_test_allocation_count();
   const Evaluation ev = evaluate(ac, pt.x, pt.u, pt.environment, WakeActivation::all());
+  const Evaluation ev_scratch = evaluate(ac, pt.x, pt.u, pt.environment, WakeActivation::all(), scratch);
   EXPECT_EQ(heliwake_test_allocation_count(), before);
   EXPECT_TRUE(ev.x_dot.allFinite());
+  EXPECT_TRUE(ev_scratch.x_dot.allFinite());
+}
+
+// Every field a report reads, compared bitwise.
+void expect_same_bits(const Evaluation& a, const Evaluation& b, const char* what) {
+  for (int i = 0; i < kStateCount; ++i) EXPECT_EQ(a.x_dot[i], b.x_dot[i]) << what << ": " << kStateTable[i].name;
+  for (std::size_t c = 0; c < a.components.size(); ++c) {
+    EXPECT_EQ(a.components[c].factor, b.components[c].factor) << what << ": component " << c;
+    EXPECT_EQ(a.components[c].induced_B, b.components[c].induced_B) << what << ": component " << c;
+    EXPECT_EQ(a.components[c].loads.force_B, b.components[c].loads.force_B) << what << ": component " << c;
+    EXPECT_EQ(a.components[c].loads.moment_B, b.components[c].loads.moment_B) << what << ": component " << c;
+  }
 }
 
 TEST(Evaluate, ScratchCarriesNothingBetweenCalls) {
-  // A reused scratch gives the bits of a fresh evaluation, whatever it held: here the wakes of
-  // another state (a faster one, with more stations immersed), of a delayed inflow and of a
-  // shorter wake (fewer steps, so stale stations lie beyond the valid ones).
+  // A reused scratch gives the bits of a fresh evaluation, whatever it held. Each evaluation
+  // through the scratch follows one that left different content: a long wake (400 steps, so
+  // stations lie beyond the next wake's valid ones), another state, another delayed inflow
+  // (WakeActivation::wake_lambda0: the delayed wake), a short wake.
   const OperatingPoint pt = low_speed_point();
   const Aircraft& ac = bo105();
-  const Evaluation fresh = evaluate(ac, pt.x, pt.u, pt.environment, WakeActivation::all());
-  EvaluationScratch scratch;
-  State fast = pt.x;
-  fast[sx::u] = 30.0;
-  WakeActivation delayed = WakeActivation::all();
-  delayed.wake_lambda0.emplace();
-  delayed.wake_lambda0->fill(1.3 * pt.x[sx::lambda0]);
-  (void)evaluate(ac, fast, pt.u, pt.environment, delayed, scratch);
+  Aircraft fine = ac;
+  fine.wake.options.steps = 400;
   Aircraft coarse = ac;
   coarse.wake.options.steps = 5;
-  (void)evaluate(coarse, pt.x, pt.u, pt.environment, WakeActivation::all(), scratch);
-  const Evaluation reused = evaluate(ac, pt.x, pt.u, pt.environment, WakeActivation::all(), scratch);
-  for (int i = 0; i < kStateCount; ++i) EXPECT_EQ(reused.x_dot[i], fresh.x_dot[i]) << kStateTable[i].name;
-  for (std::size_t c = 0; c < fresh.components.size(); ++c) {
-    EXPECT_EQ(reused.components[c].factor, fresh.components[c].factor) << c;
-    EXPECT_EQ(reused.components[c].loads.force_B, fresh.components[c].loads.force_B) << c;
-  }
-  // The shorter wake is a different model: it must differ, or the check above proves nothing
-  // about stale stations.
-  const Evaluation short_wake = evaluate(coarse, pt.x, pt.u, pt.environment, WakeActivation::all());
-  EXPECT_NE(short_wake.x_dot, fresh.x_dot);
+  State fast = pt.x;
+  fast[sx::u] = 30.0;
+  const auto delayed_by = [&](double ratio) {
+    WakeActivation a = WakeActivation::all();
+    a.wake_lambda0.emplace();
+    a.wake_lambda0->fill(ratio * pt.x[sx::lambda0]);
+    return a;
+  };
+  const WakeActivation all = WakeActivation::all();
+
+  EvaluationScratch scratch;
+  (void)evaluate(fine, fast, pt.u, pt.environment, delayed_by(0.7), scratch);
+  expect_same_bits(evaluate(coarse, pt.x, pt.u, pt.environment, all, scratch),
+                   evaluate(coarse, pt.x, pt.u, pt.environment, all), "short wake after a long one");
+  (void)evaluate(fine, fast, pt.u, pt.environment, delayed_by(0.7), scratch);
+  expect_same_bits(evaluate(ac, pt.x, pt.u, pt.environment, delayed_by(1.3), scratch),
+                   evaluate(ac, pt.x, pt.u, pt.environment, delayed_by(1.3)), "delayed wake after another");
+  (void)evaluate(coarse, fast, pt.u, pt.environment, delayed_by(0.7), scratch);
+  expect_same_bits(evaluate(ac, pt.x, pt.u, pt.environment, all, scratch),
+                   evaluate(ac, pt.x, pt.u, pt.environment, all), "default wake after a short one");
+  // The prior contents were different models: they must give different results, or the checks
+  // above prove nothing.
+  const Evaluation fresh = evaluate(ac, pt.x, pt.u, pt.environment, all);
+  EXPECT_NE(evaluate(coarse, pt.x, pt.u, pt.environment, all).x_dot, fresh.x_dot);
+  EXPECT_NE(evaluate(fine, pt.x, pt.u, pt.environment, all).x_dot, fresh.x_dot);
+  EXPECT_NE(evaluate(ac, pt.x, pt.u, pt.environment, delayed_by(1.3)).x_dot, fresh.x_dot);
 }
 
 TEST(Evaluate, ThreadSafeAndDeterministic) {
