@@ -108,12 +108,28 @@ struct RotorParams {
 /// Inflow model choice for the main rotor (DESIGN.md §3.3).
 enum class InflowModel { pitt_peters, uniform_dynamic };
 
-/// A fuselage segment (cabin, cowlings, tail boom): force/q (m^2) and moment/q about its own
-/// reference point (m^3), body axes, versus (alpha, beta) of its local flow.
+/// A fuselage segment's share of the fuselage fit, evaluated in closed form at the flow angles
+/// (docs/model.md §4): inside +-fit_range the fit's cubics (X, Z, M in alpha; Y, L, N in
+/// beta), blended by a smoothstep over blend_width into a quadratic cross-flow drag outside.
+/// Evaluated exactly rather than from a sampled table, so its derivatives are the polynomial's
+/// own tangent (a 1-degree table with linear interpolation made them the slope of the cell the
+/// trim lies in, up to 4 % off at 80 kt: docs/linearization.md §5.2).
+struct FuselageFit {
+  /// c0 + c1 x + c2 x^2 + c3 x^3 (x in rad) for X, Y, Z (force/q, m^2) and L, M, N (moment/q
+  /// about the fit's reference point, the cg, m^3): the fit divided by q_ref and multiplied by
+  /// the segment's share of each channel.
+  std::array<std::array<double, 4>, 6> cubic{};
+  Vec3 cross_area = Vec3::Zero();  ///< cross-flow drag areas along x_B, y_B, z_B (m^2)
+  double fit_range = 0.0;          ///< rad: the fit alone inside |alpha|, |beta| < fit_range
+  double blend_width = 1.0;        ///< rad: the fit blends into cross flow over this width
+};
+
+/// A fuselage segment (cabin, cowlings, tail boom): its share of the fuselage fit, with the
+/// cross-flow forces acting at its reference point.
 struct BodySegment {
   Component id = Component::cabin;
   Vec3 ref_B = Vec3::Zero();
-  Table2D loads;  ///< channels X/q, Y/q, Z/q (m^2), L/q, M/q, N/q (m^3)
+  FuselageFit fit;
 };
 
 /// A lifting surface (horizontal tail, vertical fin): section lift and drag from an airfoil

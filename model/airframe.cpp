@@ -14,14 +14,37 @@ FlowAngles flow_angles(const Vec3& v_B) noexcept {
   return a;
 }
 
+namespace {
+double fuselage_cubic(const std::array<double, 4>& c, double x) noexcept {
+  return c[0] + x * (c[1] + x * (c[2] + x * c[3]));
+}
+double fuselage_smoothstep(double t) noexcept {
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+}  // namespace
+
 Loads segment_loads(const BodySegment& segment, const Vec3& v_air_B, double density) noexcept {
   Loads out;
   const FlowAngles a = flow_angles(v_air_B);
   if (a.speed == 0.0) return out;
   const double q = 0.5 * density * a.speed * a.speed;
-  const auto c = segment.loads(a.alpha, a.beta);
-  out.force_B = q * Vec3(c[0], c[1], c[2]);
-  out.moment_B = q * Vec3(c[3], c[4], c[5]) + segment.ref_B.cross(out.force_B);
+  const FuselageFit& fit = segment.fit;
+  const auto& c = fit.cubic;
+  // The fit: forces, and moments about the cg moved to the segment's reference point.
+  const Vec3 f_in(fuselage_cubic(c[0], a.alpha), fuselage_cubic(c[1], a.beta),
+                  fuselage_cubic(c[2], a.alpha));
+  const Vec3 m_in = Vec3(fuselage_cubic(c[3], a.beta), fuselage_cubic(c[4], a.alpha),
+                         fuselage_cubic(c[5], a.beta)) -
+                    segment.ref_B.cross(f_in);
+  // Cross flow: drag area per body axis, quadratic in the flow's direction cosine.
+  const Vec3 d = v_air_B / a.speed;
+  const Vec3 f_cross = -fit.cross_area.cwiseProduct(d.cwiseProduct(d.cwiseAbs()));
+  const double w =
+      fuselage_smoothstep(1.0 - (std::abs(a.alpha) - fit.fit_range) / fit.blend_width) *
+      fuselage_smoothstep(1.0 - (std::abs(a.beta) - fit.fit_range) / fit.blend_width);
+  out.force_B = q * (w * f_in + (1.0 - w) * f_cross);
+  out.moment_B = q * (w * m_in) + segment.ref_B.cross(out.force_B);
   return out;
 }
 

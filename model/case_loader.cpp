@@ -133,16 +133,6 @@ double cubic(const std::vector<double>& c, double a) {
   return c.size() == 4 ? c[0] + a * (c[1] + a * (c[2] + a * c[3])) : 0.0;
 }
 
-// Breakpoints: 1 degree inside +-30 deg, 5 degrees outside, over [lo, hi] degrees.
-std::vector<double> breakpoints(double lo_deg, double hi_deg) {
-  std::vector<double> b;
-  for (double d = lo_deg; d < -30.0; d += 5.0) b.push_back(d * kDeg);
-  for (double d = std::max(-30.0, lo_deg); d <= std::min(30.0, hi_deg); d += 1.0)
-    b.push_back(d * kDeg);
-  for (double d = 35.0; d <= hi_deg + 1e-9; d += 5.0) b.push_back(d * kDeg);
-  return b;
-}
-
 }  // namespace
 
 AirfoilTable build_airfoil(const AirfoilSpec& s) {
@@ -491,39 +481,25 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
     ac.tail_rotor = compile_rotor(tr, axes, false, options);
   }
 
-  // Fuselage segments: tables of force/q and own moment/q over every flow direction.
+  // Fuselage segments: each its share of the fit (force/q, moment/q), evaluated in closed form.
   {
     const double q_ref = 0.5 * rho_ref * v_ref * v_ref;
     const double axial_area = -cubic(fx, 0.0) / q_ref;
-    const std::vector<double> alpha = breakpoints(-180, 180), beta = breakpoints(-90, 90);
     const std::array<Component, 3> ids{Component::cabin, Component::cowlings, Component::tail_boom};
+    const std::array<const std::vector<double>*, 6> channel{&fx, &fy, &fz, &ml, &mm, &mn};
     for (std::size_t k = 0; k < 3; ++k) {
-      std::vector<Table2D::Values> values;
-      values.reserve(alpha.size() * beta.size());
       const auto& sh = seg[k].share;
-      for (double a : alpha)
-        for (double b : beta) {
-          // Padfield fits (forces in N, moments in N m at q_ref): X, Z, M in alpha; Y, L, N in
-          // beta.
-          const Vec3 f_fit = Vec3(cubic(fx, a), cubic(fy, b), cubic(fz, a)) / q_ref;
-          const Vec3 m_fit = Vec3(cubic(ml, b), cubic(mm, a), cubic(mn, b)) / q_ref;
-          const Vec3 f_in(sh[0] * f_fit.x(), sh[1] * f_fit.y(), sh[2] * f_fit.z());
-          const Vec3 m_in = Vec3(sh[3] * m_fit.x(), sh[4] * m_fit.y(), sh[5] * m_fit.z()) -
-                            seg[k].ref.cross(f_in);
-          // Cross-flow model: drag area per body axis, quadratic in the flow direction cosine.
-          const Vec3 d(std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b));
-          const Vec3 f_cross(-sh[0] * axial_area * d.x() * std::abs(d.x()),
-                             -sh[1] * side_area * cd_cross * d.y() * std::abs(d.y()),
-                             -sh[2] * plan_area * cd_cross * d.z() * std::abs(d.z()));
-          const double w = smoothstep(1.0 - (std::abs(a) / kDeg - fit_range) / blend_width) *
-                           smoothstep(1.0 - (std::abs(b) / kDeg - fit_range) / blend_width);
-          const Vec3 f = w * f_in + (1.0 - w) * f_cross;
-          const Vec3 m = w * m_in;
-          values.push_back({f.x(), f.y(), f.z(), m.x(), m.y(), m.z()});
-        }
+      FuselageFit fit;
+      for (std::size_t c = 0; c < 6; ++c)
+        if (channel[c]->size() == 4)
+          for (std::size_t i = 0; i < 4; ++i) fit.cubic[c][i] = sh[c] * (*channel[c])[i] / q_ref;
+      fit.cross_area =
+          Vec3(sh[0] * axial_area, sh[1] * side_area * cd_cross, sh[2] * plan_area * cd_cross);
+      fit.fit_range = fit_range * kDeg;
+      fit.blend_width = blend_width * kDeg;
       ac.segments[k].id = ids[k];
       ac.segments[k].ref_B = seg[k].ref;
-      ac.segments[k].loads = Table2D(alpha, beta, std::move(values));
+      ac.segments[k].fit = fit;
     }
   }
 
@@ -607,19 +583,11 @@ Aircraft mirrored(const Aircraft& in) {
     r->hub_B = S * r->hub_B;
   }
   for (std::size_t k = 0; k < ac.segments.size(); ++k) {
-    // Mirrored table: values at (alpha, beta) from the original at (alpha, -beta), with the
-    // lateral channels (Y, L, N) negated. The beta grid is symmetric by construction.
-    const Table2D& t = in.segments[k].loads;
-    std::vector<Table2D::Values> values;
-    for (double a : t.alpha())
-      for (double b : t.beta()) {
-        auto v = t(a, -b);
-        v[1] = -v[1];
-        v[3] = -v[3];
-        v[5] = -v[5];
-        values.push_back(v);
-      }
-    ac.segments[k].loads = Table2D(t.alpha(), t.beta(), std::move(values));
+    // Mirrored fit: at (alpha, beta) the original's at (alpha, -beta) with the lateral channels
+    // (Y, L, N) negated, so their cubics in beta keep the odd powers and negate the even ones.
+    for (std::size_t c : {std::size_t{1}, std::size_t{3}, std::size_t{5}})
+      for (std::size_t i = 0; i < 4; i += 2)
+        ac.segments[k].fit.cubic[c][i] = -in.segments[k].fit.cubic[c][i];
     ac.segments[k].ref_B = S * in.segments[k].ref_B;
   }
   for (auto& s : ac.surfaces) {

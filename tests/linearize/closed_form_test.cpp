@@ -211,44 +211,6 @@ CfFit cf_fit(const CfJson& f, const char* key) {
   return p;
 }
 
-/// Value and slope of P at `a` used by the chain rule: the polynomial itself, or the polynomial
-/// as the model tabulates it (docs/model.md §5: samples every `step` = 1 deg inside +-30 deg,
-/// linear interpolation), with the bounds of the difference between the two (interpolation error
-/// <= step^2/8 max|P''|, slope of the chord vs the tangent <= step max|P''| over the cell). On a
-/// breakpoint (a trim with zero sideslip has beta_f = 0 to rounding) the central difference's
-/// +-step straddles it and sees the mean of the two cells' slopes, the chord over +-1 deg.
-struct CfFitSample {
-  double value = 0, slope = 0, value_bound = 0, slope_bound = 0;
-};
-
-/// Distance (rad) from `a` to the nearest 1-deg breakpoint.
-double cf_breakpoint_distance(double a) { return std::abs(a - std::round(a / kDeg) * kDeg); }
-constexpr double kCfOnBreakpoint = 1e-9;  ///< rad; the central step moves the angle ~2.5e-5
-
-CfFitSample cf_sample(const CfFit& p, double a, bool tabulated) {
-  const double step = 1.0 * kDeg;
-  const bool on_breakpoint = cf_breakpoint_distance(a) < kCfOnBreakpoint;
-  const double b = std::round(a / kDeg) * kDeg;
-  const double lo = on_breakpoint ? b - step : std::floor(a / kDeg) * kDeg;
-  const double hi = on_breakpoint ? b + step : lo + step;
-  const double p2 = std::max(std::abs(p.curvature(lo)), std::abs(p.curvature(hi)));
-  CfFitSample s;
-  s.value_bound = step * step / 8.0 * p2;
-  s.slope_bound = step * p2;
-  if (!tabulated) {
-    s.value = p.value(a);
-    s.slope = p.slope(a);
-  } else if (on_breakpoint) {
-    s.slope = (p.value(hi) - p.value(lo)) / (2.0 * step);
-    s.value = p.value(b) + (a - b) * s.slope;
-  } else {
-    const double pl = p.value(lo), ph = p.value(hi);
-    s.value = pl + (a - lo) / step * (ph - pl);
-    s.slope = (ph - pl) / step;
-  }
-  return s;
-}
-
 /// The fuselage parts of the X, Y, Z, L, M, N rows against the chain rule of
 ///   G = k V^2 P(alpha_f) (X, Z, M) or k V^2 P(beta_f) (Y, L, N),  k = rho / (rho_ref V_ref^2),
 ///   alpha_f = atan2(w, u), beta_f = asin(v / V),  V^2 = u^2 + v^2 + w^2:
@@ -256,7 +218,7 @@ CfFitSample cf_sample(const CfFit& p, double a, bool tabulated) {
 ///   dG/dw = k (2w P + V^2 P' dalpha/dw),  dalpha/dw = u / (u^2 + w^2),
 ///   dG/dv = k (2v P + V^2 P' dbeta/dv),   dbeta/dv = sqrt(u^2 + w^2) / V^2.
 /// The three segments sum to the whole fit for velocity perturbations (shares sum to 1; each
-/// segment's tabulated own moment is share M_fit - r x F_seg: docs/model.md §5), so the check
+/// segment's own moment is share M_fit - r x F_seg: docs/model.md §5), so the check
 /// holds for a split fuselage as for one at the cg. Trim body rates are zero (straight flight), so
 /// every segment sees the aircraft's velocity.
 void cf_check_fuselage(const CfJson& doc, const CfPoint& pt, const std::string& label) {
@@ -272,59 +234,44 @@ void cf_check_fuselage(const CfJson& doc, const CfPoint& pt, const std::string& 
   const double rho = pt.lin.environment.density_kg_m3;
   const double k = rho / (f["reference_density_kg_m3"].get<double>() *
                           std::pow(f["reference_speed_m_s"].get<double>(), 2));
-  // Inside the fit range (the cross-flow blend starts at fit_range_deg), and far enough from a
-  // 1-deg breakpoint that the central step (1e-3 m/s, ~2.5e-5 rad at 80 kt) stays in one cell.
+  // Inside the fit range (the cross-flow blend starts at fit_range_deg): the model evaluates the
+  // polynomials themselves (docs/model.md §4), so the parts are their exact chain rule.
   ASSERT_LT(std::abs(alpha), f["fit_range_deg"].get<double>() * kDeg) << label;
   ASSERT_LT(std::abs(beta), f["fit_range_deg"].get<double>() * kDeg) << label;
-  for (const double a : {alpha, beta}) {
-    const double d = cf_breakpoint_distance(a);
-    ASSERT_TRUE(d < kCfOnBreakpoint || d > 1e-4) << label << " flow angle " << a;
-  }
 
   const std::vector<std::string> parts{"cabin", "cowlings", "tail_boom"};
   const CfLoadColumn du = cf_part_loads(doc, pt.lin.breakdown, parts, cf_u);
   const CfLoadColumn dv = cf_part_loads(doc, pt.lin.breakdown, parts, cf_v);
   const CfLoadColumn dw = cf_part_loads(doc, pt.lin.breakdown, parts, cf_w);
 
-  for (const bool tabulated : {true, false}) {
-    auto in_alpha = [&](const char* key, double& d_du, double& d_dw, double& bu, double& bw) {
-      const CfFitSample s = cf_sample(cf_fit(f, key), alpha, tabulated);
-      d_du = k * (2.0 * u * s.value + V2 * s.slope * (-w / uw2));
-      d_dw = k * (2.0 * w * s.value + V2 * s.slope * (u / uw2));
-      bu = tabulated
-               ? 0.0
-               : k * (2.0 * std::abs(u) * s.value_bound + V2 * s.slope_bound * std::abs(w) / uw2);
-      bw = tabulated
-               ? 0.0
-               : k * (2.0 * std::abs(w) * s.value_bound + V2 * s.slope_bound * std::abs(u) / uw2);
-    };
-    auto in_beta = [&](const char* key, double& d_dv, double& bv) {
-      const CfFitSample s = cf_sample(cf_fit(f, key), beta, tabulated);
-      d_dv = k * (2.0 * v * s.value + s.slope * std::sqrt(uw2));
-      bv = tabulated ? 0.0
-                     : k * (2.0 * std::abs(v) * s.value_bound + s.slope_bound * std::sqrt(uw2));
-    };
-    double Xu, Xw, Zu, Zw, Mu, Mw, Yv, Lv, Nv, bXu, bXw, bZu, bZw, bMu, bMw, bYv, bLv, bNv;
-    in_alpha("x_force_n", Xu, Xw, bXu, bXw);
-    in_alpha("z_force_n", Zu, Zw, bZu, bZw);
-    in_alpha("pitch_moment_n_m", Mu, Mw, bMu, bMw);
-    in_beta("y_force_n", Yv, bYv);
-    in_beta("roll_moment_n_m", Lv, bLv);
-    in_beta("yaw_moment_n_m", Nv, bNv);
-    const std::string l = label + (tabulated ? " (fit as tabulated)" : " (fit polynomial)");
-    cf_expect_group({{"dX/du", du.force.x(), Xu, bXu},
-                     {"dX/dw", dw.force.x(), Xw, bXw},
-                     {"dZ/du", du.force.z(), Zu, bZu},
-                     {"dZ/dw", dw.force.z(), Zw, bZw},
-                     {"dY/dv", dv.force.y(), Yv, bYv}},
-                    l + " forces");
-    cf_expect_group({{"dM/du", du.moment.y(), Mu, bMu},
-                     {"dM/dw", dw.moment.y(), Mw, bMw},
-                     {"dL/dv", dv.moment.x(), Lv, bLv},
-                     {"dN/dv", dv.moment.z(), Nv, bNv}},
-                    l + " moments");
-  }
-  // The fuselage loads at trim are the fit itself (closed form of the value, as tabulated).
+  auto in_alpha = [&](const char* key, double& d_du, double& d_dw) {
+    const CfFit p = cf_fit(f, key);
+    d_du = k * (2.0 * u * p.value(alpha) + V2 * p.slope(alpha) * (-w / uw2));
+    d_dw = k * (2.0 * w * p.value(alpha) + V2 * p.slope(alpha) * (u / uw2));
+  };
+  auto in_beta = [&](const char* key, double& d_dv) {
+    const CfFit p = cf_fit(f, key);
+    d_dv = k * (2.0 * v * p.value(beta) + p.slope(beta) * std::sqrt(uw2));
+  };
+  double Xu, Xw, Zu, Zw, Mu, Mw, Yv, Lv, Nv;
+  in_alpha("x_force_n", Xu, Xw);
+  in_alpha("z_force_n", Zu, Zw);
+  in_alpha("pitch_moment_n_m", Mu, Mw);
+  in_beta("y_force_n", Yv);
+  in_beta("roll_moment_n_m", Lv);
+  in_beta("yaw_moment_n_m", Nv);
+  cf_expect_group({{"dX/du", du.force.x(), Xu, 0.0},
+                   {"dX/dw", dw.force.x(), Xw, 0.0},
+                   {"dZ/du", du.force.z(), Zu, 0.0},
+                   {"dZ/dw", dw.force.z(), Zw, 0.0},
+                   {"dY/dv", dv.force.y(), Yv, 0.0}},
+                  label + " forces");
+  cf_expect_group({{"dM/du", du.moment.y(), Mu, 0.0},
+                   {"dM/dw", dw.moment.y(), Mw, 0.0},
+                   {"dL/dv", dv.moment.x(), Lv, 0.0},
+                   {"dN/dv", dv.moment.z(), Nv, 0.0}},
+                  label + " moments");
+  // The fuselage loads at trim are the fit itself.
   const auto& ev = pt.trim.evaluation.components;
   CfVec3 force = CfVec3::Zero(), moment = CfVec3::Zero();
   for (cfm::Component c :
@@ -332,10 +279,10 @@ void cf_check_fuselage(const CfJson& doc, const CfPoint& pt, const std::string& 
     force += ev[static_cast<std::size_t>(c)].loads.force_B;
     moment += ev[static_cast<std::size_t>(c)].loads.moment_B;
   }
-  const double X = k * V2 * cf_sample(cf_fit(f, "x_force_n"), alpha, true).value;
-  const double Z = k * V2 * cf_sample(cf_fit(f, "z_force_n"), alpha, true).value;
-  const double M = k * V2 * cf_sample(cf_fit(f, "pitch_moment_n_m"), alpha, true).value;
-  const double N = k * V2 * cf_sample(cf_fit(f, "yaw_moment_n_m"), beta, true).value;
+  const double X = k * V2 * cf_fit(f, "x_force_n").value(alpha);
+  const double Z = k * V2 * cf_fit(f, "z_force_n").value(alpha);
+  const double M = k * V2 * cf_fit(f, "pitch_moment_n_m").value(alpha);
+  const double N = k * V2 * cf_fit(f, "yaw_moment_n_m").value(beta);
   EXPECT_NEAR(force.x(), X, 1e-9 * std::abs(X)) << label;
   EXPECT_NEAR(force.z(), Z, 1e-9 * std::abs(Z)) << label;
   EXPECT_NEAR(moment.y(), M, 1e-9 * std::abs(M)) << label;

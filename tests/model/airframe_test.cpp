@@ -36,11 +36,6 @@ struct Fits {
     const double s = in_alpha[static_cast<std::size_t>(ch)] ? a : b;
     return k[0] + s * (k[1] + s * (k[2] + s * k[3]));
   }
-  /// Bound of |f''| over |s| <= s_max.
-  double curvature_bound(int ch, double s_max) const {
-    const auto& k = c[static_cast<std::size_t>(ch)];
-    return 2.0 * std::abs(k[2]) + 6.0 * std::abs(k[3]) * s_max;
-  }
 };
 
 Fits read_fits() {
@@ -85,14 +80,15 @@ TEST(Airframe, FlowAnglesRoundTrip) {
   }
 }
 
-// At the table breakpoints (1° grid) inside the fit range the segments reproduce the fits exactly
-// (to rounding: 1e-9 relative, floor 1e-9 N or N m on loads of 1e1-1e4).
-TEST(Airframe, SegmentsSumToPadfieldFitsAtBreakpoints) {
+// Inside the fit range the segments reproduce the fits exactly (to rounding: 1e-9 relative, floor
+// 1e-9 N or N m on loads of 1e1-1e4), at every angle: the model evaluates the polynomials, it
+// does not sample them. The angles step by 0.37° so that most fall between whole degrees, where a
+// 1° table with linear interpolation would be off by up to h²/8 max|f''| (~0.4 N in X).
+TEST(Airframe, SegmentsSumToPadfieldFitsInsideFitRange) {
   const Aircraft ac = test::load_bo105();
   const Fits fits = read_fits();
-  const int range = static_cast<int>(fits.fit_range_deg);
-  for (int ad = -range; ad <= range; ++ad) {
-    for (int bd = -range; bd <= range; bd += 4) {
+  for (double ad = -fits.fit_range_deg + 0.01; ad < fits.fit_range_deg; ad += 0.37) {
+    for (double bd = -fits.fit_range_deg + 0.01; bd < fits.fit_range_deg; bd += 1.73) {
       const double a = ad * kDeg, b = bd * kDeg;
       // At the fits' own reference speed and density the loads are the fit values in N, N m.
       const auto l = fuselage(ac, velocity(fits.v_ref, a, b), fits.rho_ref);
@@ -107,41 +103,14 @@ TEST(Airframe, SegmentsSumToPadfieldFitsAtBreakpoints) {
   for (std::size_t ch = 0; ch < 6; ++ch) EXPECT_TRUE(near_rel(l2[ch], 3.6 * l1[ch], 1e-12, 1e-9));
 }
 
-// Between the breakpoints each fit is a function of one angle, so the bilinear table reduces to
-// linear interpolation in that angle: |error| <= h²/8 · max|f''| over the cell (h = 1°), with
-// f'' = 2 c2 + 6 c3 s from the cubic. That bound is ~0.4 N for X and ~0.2 N m for M.
-TEST(Airframe, InterpolationErrorWithinBoundInsideFitRange) {
-  const Aircraft ac = test::load_bo105();
-  const Fits fits = read_fits();
-  const double h = 1.0 * kDeg, smax = fits.fit_range_deg * kDeg;
-  std::array<double, 6> worst{};
-  for (double ad = -fits.fit_range_deg + 0.5; ad < fits.fit_range_deg; ad += 1.0) {
-    for (double bd = -fits.fit_range_deg + 0.5; bd < fits.fit_range_deg; bd += 1.0) {
-      for (double off : {0.0, 0.23}) {  // the midpoint (largest error) and an arbitrary point
-        const double a = (ad + off) * kDeg, b = (bd - off) * kDeg;
-        const auto l = fuselage(ac, velocity(fits.v_ref, a, b), fits.rho_ref);
-        for (int ch = 0; ch < 6; ++ch) {
-          const double err = std::abs(l[static_cast<std::size_t>(ch)] - fits.value(ch, a, b));
-          const double bound = h * h / 8.0 * fits.curvature_bound(ch, smax);
-          worst[static_cast<std::size_t>(ch)] =
-              std::max(worst[static_cast<std::size_t>(ch)], err / std::max(bound, 1e-300));
-          EXPECT_LE(err, bound * (1.0 + 1e-9) + 1e-9) << kChannel[static_cast<std::size_t>(ch)];
-        }
-      }
-    }
-  }
-  // The bound is tight for X (strongly curved): the worst midpoint error uses most of it.
-  EXPECT_GT(worst[0], 0.5);
-}
-
-// Beyond the fit range (blend to the cross-flow model, then cross-flow alone) the tables must be
+// Beyond the fit range (blend to the cross-flow model, then cross-flow alone) the loads must be
 // continuous everywhere, including the periodic seam alpha = ±180° and the beta poles. Sampling
 // each channel finely (step 0.07°) along lines of constant beta and of constant alpha, no
 // difference may exceed twice the largest slope seen at the 1° scale times the step: a jump J
 // anywhere would show as a fine difference ~J against a 1° slope ~J/1°. The largest slope is
 // itself bounded by the smoothness of the data: a 1° change may not exceed 15 % of the channel's
 // full range (the blend spreads the fit-to-cross-flow change over 15°).
-TEST(Airframe, TablesContinuousOverAllFlowDirections) {
+TEST(Airframe, LoadsContinuousOverAllFlowDirections) {
   const Aircraft ac = test::load_bo105();
   const double V = 30.0, rho = 1.225;
   const double fine = 0.07 * kDeg, coarse = 1.0 * kDeg;

@@ -34,11 +34,7 @@ Aircraft inert_aircraft() {
   }
   for (auto& s : ac.surfaces) s.area = 0.0;
   ac.drag_items.clear();
-  for (auto& seg : ac.segments) {
-    const Table2D& t = seg.loads;
-    std::vector<Table2D::Values> zero(t.alpha().size() * t.beta().size(), Table2D::Values{});
-    seg.loads = Table2D(t.alpha(), t.beta(), std::move(zero));
-  }
+  for (auto& seg : ac.segments) seg.fit = FuselageFit{};  // no fuselage loads
   return ac;
 }
 

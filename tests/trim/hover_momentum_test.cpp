@@ -18,11 +18,7 @@ using namespace heliwake;
 model::Aircraft rotors_only(const std::string& name) {
   model::Aircraft ac =
       model::load_case(std::string(HELIWAKE_SOURCE_DIR) + "/cases/" + name + ".json");
-  for (auto& seg : ac.segments) {
-    std::vector<model::Table2D::Values> zeros(seg.loads.alpha().size() * seg.loads.beta().size(),
-                                              model::Table2D::Values{});
-    seg.loads = model::Table2D(seg.loads.alpha(), seg.loads.beta(), std::move(zeros));
-  }
+  for (auto& seg : ac.segments) seg.fit = model::FuselageFit{};  // no fuselage loads
   for (auto& s : ac.surfaces) s.area = 0.0;
   ac.drag_items.clear();
   // Momentum theory itself (kappa = 1); the case's kappa has its own tests
