@@ -39,20 +39,6 @@ Vec3 read_point(Reader::Object& o, const std::string& key) {
   return v.size() == 3 ? Vec3(v[0], v[1], v[2]) : Vec3::Zero();
 }
 
-struct RotorSpec {
-  int blade_count = 2;
-  double radius = 1, chord = 0.1, root_cutout = 0, twist_deg = 0, omega = 1, tip_loss = 1;
-  double flap_inertia = 1, hub_stiffness = 0, first_moment = 0, induced_power_factor = 1;
-  Vec3 hub = Vec3::Zero();
-  AirfoilSpec airfoil;
-  int radial_points = 8, tip_points = 2, azimuth_points = 24;
-  double shaft_tilt_deg = 0, cant_deg = 0;
-  bool rates_in_shaft_axes = true;  // main rotor: body rates projected on the tilted shaft axes
-  bool shaft_rate_in_blade_velocity = true;  // main rotor: r_H adds to Omega at the blades
-  double rotation_sign = 1;                  // right-handed about the positive-thrust axis
-  double thrust_side = 1;                    // tail rotor: +1 thrust to the right
-};
-
 void read_rotor_common(Reader::Object& o, RotorSpec& s, bool flapping) {
   o.note("source");
   s.blade_count = o.integer("blade_count", 2, 12);
@@ -161,50 +147,36 @@ AirfoilTable build_airfoil(const AirfoilSpec& s) {
   return AirfoilTable(std::move(samples));
 }
 
-Aircraft load_case(const std::string& path, const CompileOptions& options) {
+CaseSpec read_case(const std::string& path) {
   const nlohmann::json doc = read_json_file(path);
   std::vector<std::string> errors;
   JsonReader reader(path, errors);
-  Aircraft ac;
-  ac.source_file = path;
-
-  RotorSpec mr, tr;
-  struct Segment {
-    Vec3 ref = Vec3::Zero();
-    std::array<double, 6> share{};
-  };
-  std::array<Segment, 3> seg;
-  std::vector<double> fx, fy, fz, ml, mm, mn;
-  double v_ref = 1, rho_ref = 1, fit_range = 20, blend_width = 15, plan_area = 1, side_area = 1,
-         cd_cross = 1;
-  AirfoilSpec ht_airfoil, vf_airfoil;
-  double ht_area = 0, vf_area = 0, ht_incidence = 0, vf_incidence = 0, vf_side = 1;
-  Vec3 ht_ref = Vec3::Zero(), vf_ref = Vec3::Zero();
-  double ixx = 1, iyy = 1, izz = 1, ixz = 0;
-  double wake_max_edge = 0.15;
-  int disc_segments = 36, disc_rings = 4, disc_strips = 0, disc_chords = 0;
-  std::array<std::vector<Vec3>, kWakeTargetCount> outlines;
-  std::array<std::string, kWakeTargetCount> outline_path;
-  std::array<std::array<int, 2>, kWakeTargetCount> divisions{};
+  CaseSpec spec;
+  spec.source_file = path;
+  RotorSpec &mr = spec.main_rotor, &tr = spec.tail_rotor;
+  FuselageSpec& fus = spec.fuselage;
+  auto& seg = fus.segments;
+  SurfaceSpec &ht = spec.horizontal_tail, &vf = spec.vertical_fin;
+  WakeSpec& wk = spec.wake;
   bool inertia_ok = false, mr_ok = false, tr_ok = false;  // sections free of errors
   {
     auto root = reader.root(doc);
-    ac.name = root.string("name");
+    spec.name = root.string("name");
     root.note("description");
     {
       auto m = root.object("mass");
       m.note("source");
-      ac.mass = m.number("mass_kg", Reader::positive());
-      ac.gravity = m.number("gravity_m_s2", Reader::between(1, 30), 9.80665);
+      spec.mass_kg = m.number("mass_kg", Reader::positive());
+      spec.gravity_m_s2 = m.number("gravity_m_s2", Reader::between(1, 30), 9.80665);
     }
     const std::size_t errors_before_inertia = errors.size();
     {
       auto i = root.object("inertia");
       i.note("source");
-      ixx = i.number("ixx_kg_m2", Reader::positive());
-      iyy = i.number("iyy_kg_m2", Reader::positive());
-      izz = i.number("izz_kg_m2", Reader::positive());
-      ixz = i.number("ixz_kg_m2", Reader::any());
+      spec.ixx_kg_m2 = i.number("ixx_kg_m2", Reader::positive());
+      spec.iyy_kg_m2 = i.number("iyy_kg_m2", Reader::positive());
+      spec.izz_kg_m2 = i.number("izz_kg_m2", Reader::positive());
+      spec.ixz_kg_m2 = i.number("ixz_kg_m2", Reader::any());
     }
     inertia_ok = root.valid() && errors.size() == errors_before_inertia;
     const std::size_t errors_before_mr = errors.size();
@@ -235,29 +207,29 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
     {
       auto o = root.object("inflow");
       o.note("source");
-      ac.inflow_model = o.string("model", {"pitt_peters", "uniform_dynamic"}) == "uniform_dynamic"
-                            ? InflowModel::uniform_dynamic
-                            : InflowModel::pitt_peters;
+      spec.inflow_model = o.string("model", {"pitt_peters", "uniform_dynamic"}) == "uniform_dynamic"
+                              ? InflowModel::uniform_dynamic
+                              : InflowModel::pitt_peters;
     }
     {
       auto f = root.object("fuselage");
       f.note("source");
-      v_ref = f.number("reference_speed_m_s", Reader::positive());
-      rho_ref = f.number("reference_density_kg_m3", Reader::positive());
-      fit_range = f.number("fit_range_deg", Reader::between(1, 60));
-      blend_width = f.number("blend_width_deg", Reader::between(1, 60));
-      fx = f.numbers("x_force_n", 4, 4);
-      fy = f.numbers("y_force_n", 4, 4);
-      fz = f.numbers("z_force_n", 4, 4);
-      ml = f.numbers("roll_moment_n_m", 4, 4);
-      mm = f.numbers("pitch_moment_n_m", 4, 4);
-      mn = f.numbers("yaw_moment_n_m", 4, 4);
+      fus.reference_speed_m_s = f.number("reference_speed_m_s", Reader::positive());
+      fus.reference_density_kg_m3 = f.number("reference_density_kg_m3", Reader::positive());
+      fus.fit_range_deg = f.number("fit_range_deg", Reader::between(1, 60));
+      fus.blend_width_deg = f.number("blend_width_deg", Reader::between(1, 60));
+      fus.x_force_n = f.numbers("x_force_n", 4, 4);
+      fus.y_force_n = f.numbers("y_force_n", 4, 4);
+      fus.z_force_n = f.numbers("z_force_n", 4, 4);
+      fus.roll_moment_n_m = f.numbers("roll_moment_n_m", 4, 4);
+      fus.pitch_moment_n_m = f.numbers("pitch_moment_n_m", 4, 4);
+      fus.yaw_moment_n_m = f.numbers("yaw_moment_n_m", 4, 4);
       {
         auto c = f.object("crossflow");
         c.note("source");
-        plan_area = c.number("plan_area_m2", Reader::positive());
-        side_area = c.number("side_area_m2", Reader::positive());
-        cd_cross = c.number("drag_coefficient", Reader::between(0.1, 3));
+        fus.plan_area_m2 = c.number("plan_area_m2", Reader::positive());
+        fus.side_area_m2 = c.number("side_area_m2", Reader::positive());
+        fus.crossflow_drag_coefficient = c.number("drag_coefficient", Reader::between(0.1, 3));
       }
       auto s = f.object("segments");
       s.note("source");
@@ -266,7 +238,7 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
       const std::size_t errors_before_segments = errors.size();
       for (std::size_t k = 0; k < 3; ++k) {
         auto o = s.object(names[k]);
-        seg[k].ref = read_point(o, "reference_point_m");
+        seg[k].reference_point_m = read_point(o, "reference_point_m");
         auto sh = o.object("share");
         for (std::size_t c = 0; c < 6; ++c)
           seg[k].share[c] = sh.number(share_keys[c], Reader::between(0, 1));
@@ -283,19 +255,19 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
     {
       auto o = root.object("horizontal_tail");
       o.note("source");
-      ht_area = o.number("area_m2", Reader::positive());
-      ht_ref = read_point(o, "reference_point_m");
-      ht_incidence = o.number("incidence_deg", Reader::between(-20, 20));
-      ht_airfoil = read_airfoil(o.object("airfoil"));
+      ht.area_m2 = o.number("area_m2", Reader::positive());
+      ht.reference_point_m = read_point(o, "reference_point_m");
+      ht.incidence_deg = o.number("incidence_deg", Reader::between(-20, 20));
+      ht.airfoil = read_airfoil(o.object("airfoil"));
     }
     {
       auto o = root.object("vertical_fin");
       o.note("source");
-      vf_area = o.number("area_m2", Reader::positive());
-      vf_ref = read_point(o, "reference_point_m");
-      vf_incidence = o.number("incidence_deg", Reader::between(-20, 20));
-      vf_side = o.string("side_force_direction", {"right", "left"}) == "left" ? -1.0 : 1.0;
-      vf_airfoil = read_airfoil(o.object("airfoil"));
+      vf.area_m2 = o.number("area_m2", Reader::positive());
+      vf.reference_point_m = read_point(o, "reference_point_m");
+      vf.incidence_deg = o.number("incidence_deg", Reader::between(-20, 20));
+      vf.side = o.string("side_force_direction", {"right", "left"}) == "left" ? -1.0 : 1.0;
+      vf.airfoil = read_airfoil(o.object("airfoil"));
     }
     {
       auto o = root.object("controls");
@@ -309,8 +281,8 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
             reader.error(o.path(keys[k]),
                          "[" + format_value(lim[0]) + ", " + format_value(lim[1]) + "]",
                          "upper limit must exceed the lower limit");
-          ac.control_min[k] = lim[0] * kDeg;
-          ac.control_max[k] = lim[1] * kDeg;
+          spec.control_min_deg[k] = lim[0];
+          spec.control_max_deg[k] = lim[1];
         }
       }
     }
@@ -328,27 +300,27 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
         d.name = key;
         d.area = item.number("area_m2", Reader::between(0.0, 100.0));
         d.point_B = read_point(item, "point_m");
-        ac.drag_items.push_back(d);
+        spec.drag_items.push_back(d);
       }
     }
     if (root.has("power_losses")) {
       auto o = root.object("power_losses");
       o.note("source");
-      ac.power_losses.transmission_efficiency =
+      spec.power_losses.transmission_efficiency =
           o.number("transmission_efficiency", Reader::between(0.5, 1.0));
-      ac.power_losses.accessory_power =
+      spec.power_losses.accessory_power =
           1000.0 * o.number("accessory_power_kw", Reader::between(0.0, 1000.0));
     }
     if (root.has("interference")) {
       auto o = root.object("interference");
       const std::string m =
           o.string("model", {"paper", "helisim", "immersed"}, std::string("paper"));
-      ac.wake.interference.model = m == "helisim"    ? InterferenceModel::helisim
-                                   : m == "immersed" ? InterferenceModel::immersed
-                                                     : InterferenceModel::paper;
-      ac.wake.interference.helisim_downwash_ratio =
+      spec.interference.model = m == "helisim"    ? InterferenceModel::helisim
+                                : m == "immersed" ? InterferenceModel::immersed
+                                                  : InterferenceModel::paper;
+      spec.interference.helisim_downwash_ratio =
           o.number("helisim_downwash_ratio", Reader::between(0.01, 3.0), 1.5);
-      ac.wake.interference.transport_delay =
+      spec.interference.transport_delay =
           o.string("transport_delay", {"off", "convection"}, std::string("off")) == "convection";
     }
     {
@@ -363,25 +335,25 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
       auto a = o.object("affected");
       for (const auto& [key, id] : comps) {
         const std::string v = a.string(key, {"yes", "no"});
-        ac.wake_affected[static_cast<std::size_t>(id)] = v == "yes";
+        spec.wake_affected[static_cast<std::size_t>(id)] = v == "yes";
       }
       const std::string cabin = a.string("cabin", {"yes", "no"}, std::string("no"));
       if (cabin == "yes")
         reader.error(a.path("cabin"), "\"yes\"",
                      "wake interference on the cabin is not modelled (the paper treats it as "
                      "shadowed); use \"no\"");
-      ac.wake.options.steps = o.integer("steps", 1, kMaxWakeSteps, kDefaultWakeSteps);
-      ac.wake.options.extent_over_radius =
+      spec.wake_options.steps = o.integer("steps", 1, kMaxWakeSteps, kDefaultWakeSteps);
+      spec.wake_options.extent_over_radius =
           o.number("extent_over_radius", Reader::between(0.1, 5.0), 1.0);
-      ac.wake.options.contraction = o.string("contraction", {"continuity", "paper_eq2"},
-                                             std::string("continuity")) == "paper_eq2"
-                                        ? WakeContraction::paper_eq2
-                                        : WakeContraction::continuity;
-      ac.wake.options.k_argument =
+      spec.wake_options.contraction = o.string("contraction", {"continuity", "paper_eq2"},
+                                               std::string("continuity")) == "paper_eq2"
+                                          ? WakeContraction::paper_eq2
+                                          : WakeContraction::continuity;
+      spec.wake_options.k_argument =
           o.string("k_argument", {"depth", "arc_length"}, std::string("depth")) == "arc_length"
               ? WakeKArgument::arc_length
               : WakeKArgument::depth;
-      wake_max_edge = o.number("mesh_max_edge_m", Reader::between(0.01, 10.0));
+      wk.mesh_max_edge_m = o.number("mesh_max_edge_m", Reader::between(0.01, 10.0));
       {
         auto d = o.object("tail_rotor_disc");
         // Alternatives: the chord integral, a strip mesh, or a polar mesh.
@@ -393,12 +365,12 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
           (void)d.keys();  // one error for the conflict, not "unknown key" for the losers
         }
         if (d.has("chords")) {
-          disc_chords = d.integer("chords", 2, 2000);
+          wk.disc_chords = d.integer("chords", 2, 2000);
         } else if (d.has("strips")) {
-          disc_strips = d.integer("strips", 2, 2000);
+          wk.disc_strips = d.integer("strips", 2, 2000);
         } else {
-          disc_segments = d.integer("segments", 8, 720);
-          disc_rings = d.integer("rings", 1, 64);
+          wk.disc_segments = d.integer("segments", 8, 720);
+          wk.disc_rings = d.integer("rings", 1, 64);
         }
       }
       auto surf = o.object("surfaces");
@@ -406,9 +378,9 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
           {{"horizontal_tail", 0}, {"vertical_fin", 1}, {"tail_boom", 3}, {"cowlings", 4}}};
       for (const auto& [key, t] : keys) {
         auto m = surf.object(key);
-        outline_path[static_cast<std::size_t>(t)] = m.path("outline_m");
+        wk.outline_path[static_cast<std::size_t>(t)] = m.path("outline_m");
         for (const auto& p : m.points("outline_m", 3, 64))
-          outlines[static_cast<std::size_t>(t)].push_back(Vec3(p[0], p[1], p[2]));
+          wk.outlines[static_cast<std::size_t>(t)].push_back(Vec3(p[0], p[1], p[2]));
         if (m.has("divisions")) {
           const auto d = m.numbers("divisions", 2, 2, Reader::between(1, 10000));
           // Out-of-range entries are reported by numbers() and must not reach the int casts
@@ -420,11 +392,11 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
               reader.error(m.path("divisions"),
                            "[" + format_value(d[0]) + ", " + format_value(d[1]) + "]",
                            "must be two whole numbers");
-            else if (outlines[static_cast<std::size_t>(t)].size() != 4)
+            else if (wk.outlines[static_cast<std::size_t>(t)].size() != 4)
               reader.error(m.path("divisions"), "",
                            "needs an outline of exactly 4 points (a quadrilateral)");
-            divisions[static_cast<std::size_t>(t)] = {static_cast<int>(d[0]),
-                                                      static_cast<int>(d[1])};
+            wk.divisions[static_cast<std::size_t>(t)] = {static_cast<int>(d[0]),
+                                                         static_cast<int>(d[1])};
           }
         }
       }
@@ -439,6 +411,8 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
     reader.error("tail_rotor.root_cutout_m", tr.root_cutout,
                  "must be below tip_loss_factor * radius_m");
   if (inertia_ok) {
+    const double ixx = spec.ixx_kg_m2, iyy = spec.iyy_kg_m2, izz = spec.izz_kg_m2,
+                 ixz = spec.ixz_kg_m2;
     Mat3 I;
     I << ixx, 0, -ixz, 0, iyy, 0, -ixz, 0, izz;
     const Eigen::SelfAdjointEigenSolver<Mat3> es(I);
@@ -448,10 +422,39 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
     else if (const auto l = es.eigenvalues(); l[0] + l[1] < l[2] * (1.0 - 1e-12))  // ascending
       reader.error("inertia", "",
                    "principal moments violate the triangle inequality (not a physical body)");
+  }
+  if (!errors.empty()) throw InputError(errors);
+  return spec;
+}
+
+Aircraft compile_case(const CaseSpec& spec, const CompileOptions& options) {
+  Aircraft ac;
+  ac.source_file = spec.source_file;
+  ac.name = spec.name;
+  ac.mass = spec.mass_kg;
+  ac.gravity = spec.gravity_m_s2;
+  {
+    const double ixx = spec.ixx_kg_m2, iyy = spec.iyy_kg_m2, izz = spec.izz_kg_m2,
+                 ixz = spec.ixz_kg_m2;
+    Mat3 I;
+    I << ixx, 0, -ixz, 0, iyy, 0, -ixz, 0, izz;
     ac.inertia = I;
     ac.inertia_inverse = I.inverse();
   }
-  if (!errors.empty()) throw InputError(errors);
+  ac.inflow_model = spec.inflow_model;
+  for (std::size_t k = 0; k < 4; ++k) {
+    ac.control_min[k] = spec.control_min_deg[k] * kDeg;
+    ac.control_max[k] = spec.control_max_deg[k] * kDeg;
+  }
+  ac.drag_items = spec.drag_items;
+  ac.power_losses = spec.power_losses;
+  ac.wake.interference = spec.interference;
+  ac.wake.options = spec.wake_options;
+  ac.wake_affected = spec.wake_affected;
+  const RotorSpec &mr = spec.main_rotor, &tr = spec.tail_rotor;
+  const FuselageSpec& fus = spec.fuselage;
+  const auto& seg = fus.segments;
+  const WakeSpec& wk = spec.wake;
 
   // Main rotor: shaft tilted forward by gamma_s; thrust axis n = (sin gs, 0, -cos gs).
   {
@@ -483,10 +486,13 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
 
   // Fuselage segments: each its share of the fit (force/q, moment/q), evaluated in closed form.
   {
-    const double q_ref = 0.5 * rho_ref * v_ref * v_ref;
-    const double axial_area = -cubic(fx, 0.0) / q_ref;
+    const double q_ref =
+        0.5 * fus.reference_density_kg_m3 * fus.reference_speed_m_s * fus.reference_speed_m_s;
+    const double axial_area = -cubic(fus.x_force_n, 0.0) / q_ref;
     const std::array<Component, 3> ids{Component::cabin, Component::cowlings, Component::tail_boom};
-    const std::array<const std::vector<double>*, 6> channel{&fx, &fy, &fz, &ml, &mm, &mn};
+    const std::array<const std::vector<double>*, 6> channel{
+        &fus.x_force_n,       &fus.y_force_n,        &fus.z_force_n,
+        &fus.roll_moment_n_m, &fus.pitch_moment_n_m, &fus.yaw_moment_n_m};
     for (std::size_t k = 0; k < 3; ++k) {
       const auto& sh = seg[k].share;
       FuselageFit fit;
@@ -494,40 +500,42 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
         if (channel[c]->size() == 4)
           for (std::size_t i = 0; i < 4; ++i) fit.cubic[c][i] = sh[c] * (*channel[c])[i] / q_ref;
       fit.cross_area =
-          Vec3(sh[0] * axial_area, sh[1] * side_area * cd_cross, sh[2] * plan_area * cd_cross);
-      fit.fit_range = fit_range * kDeg;
-      fit.blend_width = blend_width * kDeg;
+          Vec3(sh[0] * axial_area, sh[1] * fus.side_area_m2 * fus.crossflow_drag_coefficient,
+               sh[2] * fus.plan_area_m2 * fus.crossflow_drag_coefficient);
+      fit.fit_range = fus.fit_range_deg * kDeg;
+      fit.blend_width = fus.blend_width_deg * kDeg;
       ac.segments[k].id = ids[k];
-      ac.segments[k].ref_B = seg[k].ref;
+      ac.segments[k].ref_B = seg[k].reference_point_m;
       ac.segments[k].fit = fit;
     }
   }
 
   // Lifting surfaces.
   {
-    const double i = ht_incidence * kDeg;
+    const double i = spec.horizontal_tail.incidence_deg * kDeg;
     LiftingSurface& ht = ac.surfaces[0];
     ht.id = Component::horizontal_tail;
-    ht.ref_B = ht_ref;
-    ht.area = ht_area;
+    ht.ref_B = spec.horizontal_tail.reference_point_m;
+    ht.area = spec.horizontal_tail.area_m2;
     ht.R_SB.row(0) = Vec3(std::cos(i), 0.0, -std::sin(i));
     ht.R_SB.row(1) = Vec3(0.0, 1.0, 0.0);
     ht.R_SB.row(2) = Vec3(std::sin(i), 0.0, std::cos(i));
-    ht.airfoil = build_airfoil(ht_airfoil);
+    ht.airfoil = build_airfoil(spec.horizontal_tail.airfoil);
   }
   {
     // Normal z_S chosen so that positive incidence gives side force along vf_side * y_B.
-    const double i = vf_incidence * kDeg;
+    const double i = spec.vertical_fin.incidence_deg * kDeg;
+    const double vf_side = spec.vertical_fin.side;
     LiftingSurface& vf = ac.surfaces[1];
     vf.id = Component::vertical_fin;
-    vf.ref_B = vf_ref;
-    vf.area = vf_area;
+    vf.ref_B = spec.vertical_fin.reference_point_m;
+    vf.area = spec.vertical_fin.area_m2;
     const Vec3 zs(std::sin(i), -vf_side * std::cos(i), 0.0);
     const Vec3 xs(std::cos(i), vf_side * std::sin(i), 0.0);
     vf.R_SB.row(0) = xs;
     vf.R_SB.row(1) = zs.cross(xs);
     vf.R_SB.row(2) = zs;
-    vf.airfoil = build_airfoil(vf_airfoil);
+    vf.airfoil = build_airfoil(spec.vertical_fin.airfoil);
   }
   // Wake meshes (HT, VF, TB, CW from outlines; the tail rotor as its disc) and the reference
   // points whose depth sets each target's induced velocity.
@@ -538,30 +546,32 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
       // Tail-rotor disc in horizontal (body z) strips: its depth below the TPP varies along z.
       MeshResult m =
           t == static_cast<int>(WakeTarget::tr)
-              ? (disc_strips > 0 || disc_chords > 0
+              ? (wk.disc_strips > 0 || wk.disc_chords > 0
                      ? disc_strip_mesh(ac.tail_rotor.hub_B, ac.tail_rotor.R_HB.row(2).transpose(),
                                        Vec3(0.0, 0.0, 1.0), ac.tail_rotor.radius,
-                                       disc_strips > 0 ? disc_strips : disc_chords)
-                     : rotor_disc_mesh(ac.tail_rotor, disc_segments, disc_rings))
-          : divisions[ts][0] > 0
-              ? mesh_from_quad({outlines[ts][0], outlines[ts][1], outlines[ts][2], outlines[ts][3]},
-                               divisions[ts][0], divisions[ts][1])
-              : mesh_from_outline(outlines[ts], MeshDensity::edge(wake_max_edge));
+                                       wk.disc_strips > 0 ? wk.disc_strips : wk.disc_chords)
+                     : rotor_disc_mesh(ac.tail_rotor, wk.disc_segments, wk.disc_rings))
+          : wk.divisions[ts][0] > 0
+              ? mesh_from_quad({wk.outlines[ts][0], wk.outlines[ts][1], wk.outlines[ts][2],
+                                wk.outlines[ts][3]},
+                               wk.divisions[ts][0], wk.divisions[ts][1])
+              : mesh_from_outline(wk.outlines[ts], MeshDensity::edge(wk.mesh_max_edge_m));
       const std::string where = t == static_cast<int>(WakeTarget::tr)
                                     ? std::string("wake.tail_rotor_disc")
-                                    : outline_path[ts];
-      for (const auto& e : m.errors) mesh_errors.push_back(path + ": " + where + ": " + e);
+                                    : wk.outline_path[ts];
+      for (const auto& e : m.errors)
+        mesh_errors.push_back(spec.source_file + ": " + where + ": " + e);
       ac.wake.meshes[ts] = std::move(m.mesh);
       precompute_mesh_bounds(ac.wake.meshes[ts]);
     }
     // With `chords` the tail rotor's factor is the exact-per-chord disc integral; the strip
     // mesh with as many strips stays as its polygonal outline (validation, bounds).
-    if (disc_chords > 0) {
+    if (wk.disc_chords > 0) {
       WakeDisc& disc = ac.wake.tail_rotor_disc;
       disc.centre_B = ac.tail_rotor.hub_B;
       disc.axis_B = ac.tail_rotor.R_HB.row(2).transpose().normalized();
       disc.radius = ac.tail_rotor.radius;
-      disc.chords = disc_chords;
+      disc.chords = wk.disc_chords;
       precompute_disc_nodes(disc);
     }
     if (!mesh_errors.empty()) throw InputError(mesh_errors);
@@ -569,6 +579,10 @@ Aircraft load_case(const std::string& path, const CompileOptions& options) {
                            ac.segments[2].ref_B, ac.segments[1].ref_B};
   }
   return ac;
+}
+
+Aircraft load_case(const std::string& path, const CompileOptions& options) {
+  return compile_case(read_case(path), options);
 }
 
 Aircraft mirrored(const Aircraft& in) {
