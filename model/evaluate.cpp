@@ -184,217 +184,246 @@ bool wake_needed(const Aircraft& ac, const WakeActivation& activation) noexcept 
 }  // namespace
 
 namespace {
-// `scratch` may be null only when the wake is not built (wake_needed false, no detail).
-Evaluation evaluate_impl(const Aircraft& ac, const State& x, const Controls& u,
-                         const Environment& env, const WakeActivation& activation,
-                         EvaluationScratch* scratch, EvaluationDetail* detail) noexcept {
-  Evaluation ev;
-  // Names the first stage with a non-finite output (model/fp_check.hpp).
-  const auto check = [&ev](bool finite, const char* stage) {
-    if (!finite && ev.non_finite_source == nullptr) ev.non_finite_source = stage;
-  };
-  check(x.allFinite(), "input state");
-  check(u.allFinite(), "input controls");
-  const double phi = x[sx::phi], theta = x[sx::theta], psi = x[sx::psi];
-  const Vec3 omega_B(x[sx::p], x[sx::q], x[sx::r]);
-  const Vec3 v_B(x[sx::u], x[sx::v], x[sx::w]);
-  const Mat3 R_BE = earth_to_body(phi, theta, psi);
+// Records the first model stage whose output is not finite (model/fp_check.hpp).
+void note_finite(Evaluation& ev, bool finite, const char* stage) noexcept {
+  if (!finite && ev.non_finite_source == nullptr) ev.non_finite_source = stage;
+}
 
-  const double rho = env.density_from_altitude ? isa_density(-x[sx::z], env.temperature_offset_k)
-                                               : env.density_kg_m3;
-  ev.density = rho;
-  const Vec3 wind_B = env.wind_in_body ? env.wind_B : Vec3(R_BE * env.wind_E);
-  const Vec3 v_air_B = v_B - wind_B;  // velocity of the cg through the air
+// Stage 0: the flight state the loads see.
+struct FlightState {
+  double rho = 0.0;
+  Mat3 R_BE = Mat3::Identity();
+  Vec3 omega_B = Vec3::Zero(), v_B = Vec3::Zero();
+  Vec3 v_air_B = Vec3::Zero();  ///< velocity of the cg through the air
+};
+FlightState flight_state(const State& x, const Environment& env) noexcept {
+  FlightState s;
+  s.omega_B = Vec3(x[sx::p], x[sx::q], x[sx::r]);
+  s.v_B = Vec3(x[sx::u], x[sx::v], x[sx::w]);
+  s.R_BE = earth_to_body(x[sx::phi], x[sx::theta], x[sx::psi]);
+  s.rho = env.density_from_altitude ? isa_density(-x[sx::z], env.temperature_offset_k)
+                                    : env.density_kg_m3;
+  const Vec3 wind_B = env.wind_in_body ? env.wind_B : Vec3(s.R_BE * env.wind_E);
+  s.v_air_B = s.v_B - wind_B;
+  return s;
+}
 
-  // Main rotor.
+// Stage 1: main-rotor loads and inflow dynamics.
+struct MainRotorStage {
+  HubMotion hub;
+  FlapState flap;
+  RotorLoads loads;
+  InflowState inflow_dot;
+  InflowDiagnostics diag;
+};
+MainRotorStage main_rotor_stage(const Aircraft& ac, const State& x, const Controls& u,
+                                const FlightState& fs, EvaluationDetail* detail,
+                                Evaluation& ev) noexcept {
   const RotorParams& mr = ac.main_rotor;
-  const HubMotion mr_hub = hub_motion(mr, v_air_B, omega_B, rho);
-  const FlapState flap = flap_of(x);
-  const InflowState mr_inflow{x[sx::lambda0], x[sx::lambda1c], x[sx::lambda1s]};
-  const BladePitch mr_pitch{u[cu::theta0], u[cu::theta1c], u[cu::theta1s]};
-  const RotorLoads mr_loads =
-      rotor_loads(mr, mr_hub, flap, mr_inflow, mr_pitch,
-                  detail != nullptr ? detail->main_rotor_elements.data() : nullptr);
-  auto& mr_result = ev.components[static_cast<int>(Component::main_rotor)];
-  mr_result.loads = rotor_body_loads(mr, mr_loads);
-  check(mr_loads.force_H.allFinite() && mr_loads.moment_H.allFinite() &&
-            std::isfinite(mr_loads.flap_m0) && std::isfinite(mr_loads.flap_m1c) &&
-            std::isfinite(mr_loads.flap_m1s),
-        kLoadStage[static_cast<int>(Component::main_rotor)]);
-  InflowDiagnostics mr_diag;
-  const InflowState mr_inflow_dot =
-      inflow_derivative(ac.inflow_model, mr, mr_loads, mr_inflow, mr_hub, &mr_diag);
-  check(std::isfinite(mr_inflow_dot.lambda0) && std::isfinite(mr_inflow_dot.lambda1c) &&
-            std::isfinite(mr_inflow_dot.lambda1s),
-        "main-rotor inflow derivative");
+  MainRotorStage s;
+  s.hub = hub_motion(mr, fs.v_air_B, fs.omega_B, fs.rho);
+  s.flap = flap_of(x);
+  const InflowState inflow{x[sx::lambda0], x[sx::lambda1c], x[sx::lambda1s]};
+  const BladePitch pitch{u[cu::theta0], u[cu::theta1c], u[cu::theta1s]};
+  s.loads = rotor_loads(mr, s.hub, s.flap, inflow, pitch,
+                        detail != nullptr ? detail->main_rotor_elements.data() : nullptr);
+  ev.components[static_cast<int>(Component::main_rotor)].loads = rotor_body_loads(mr, s.loads);
+  note_finite(ev,
+              s.loads.force_H.allFinite() && s.loads.moment_H.allFinite() &&
+                  std::isfinite(s.loads.flap_m0) && std::isfinite(s.loads.flap_m1c) &&
+                  std::isfinite(s.loads.flap_m1s),
+              kLoadStage[static_cast<int>(Component::main_rotor)]);
+  s.inflow_dot = inflow_derivative(ac.inflow_model, mr, s.loads, inflow, s.hub, &s.diag);
+  note_finite(ev,
+              std::isfinite(s.inflow_dot.lambda0) && std::isfinite(s.inflow_dot.lambda1c) &&
+                  std::isfinite(s.inflow_dot.lambda1s),
+              "main-rotor inflow derivative");
+  return s;
+}
 
-  // Wake interference (paper §2; DESIGN.md §3.4). Built only when some wake-affected target is
-  // active, or for evaluate_detail(); weight w = a * f per target.
+// Stage 2: the wake's blend weight w = a * f and induced velocity (body axes) per target (paper
+// §2; DESIGN.md §3.4). Built only when some wake-affected target is active, or for
+// evaluate_detail(); otherwise every weight is zero.
+struct WakeBlend {
   std::array<double, kWakeTargetCount> weight{};
   std::array<Vec3, kWakeTargetCount> induced_B{};
-  if (wake_needed(ac, activation) || detail != nullptr) {
-    const WakeFrame frame = wake_frame(mr, flap, x[sx::lambda0], v_air_B, omega_B);
-    const TppTransform& tpp = frame.tpp;
-    // The wake is built in the caller's scratch (evaluation loops keep one: zeroing a fresh
-    // 50 kB per call was 2 % of a wake-on evaluation). build_wake overwrites every field it
-    // reads back (count, step, the valid stations), so the scratch's history does not matter.
-    WakeGeometry& delayed_wake = scratch->delayed_wake;
-    WakeGeometry& current_wake = detail != nullptr ? detail->wake : scratch->wake;
-    build_wake(frame.flow, ac.wake.options, current_wake);
-    // With a transport delay each target sees the wake of its own (delayed) inflow.
-    for (int t = 0; t < kWakeTargetCount; ++t) {
-      const auto ts = static_cast<std::size_t>(t);
-      const Component comp = kWakeTargetComponent[ts];
-      const bool affected = ac.wake_affected[static_cast<std::size_t>(comp)];
-      const bool active = affected && activation.a[ts] > 0.0;
-      if (!active && detail == nullptr) continue;
-      WakeFlow flow = frame.flow;
-      const WakeGeometry* wake_ptr = &current_wake;
-      if (activation.wake_lambda0) {
-        flow.v_i0 = (*activation.wake_lambda0)[ts] * mr.tip_speed;
-        build_wake(flow, ac.wake.options, delayed_wake);
-        wake_ptr = &delayed_wake;
-      }
-      const WakeGeometry& wake = *wake_ptr;
-      std::span<WakeTriangleDetail> tri;
-      if (detail != nullptr) {
-        detail->triangles[ts].resize(wake_target_elements(ac.wake, t));
-        tri = detail->triangles[ts];
-      }
-      const Vec3 p_T = tpp.R_TB * (ac.wake.reference_B[ts] - tpp.hub_B);
-      double f = 0.0;
-      Vec3 induced_T = Vec3::Zero();
-      switch (ac.wake.interference.model) {
-        case InterferenceModel::paper:
-          f = target_wake_factor(wake, ac.wake, t, tpp, tri);
-          induced_T = wake.induced_velocity_T(p_T);
-          break;
-        case InterferenceModel::immersed:
-          // evaluate_detail still shows the paper's per-triangle geometry; the factor is 1.
-          if (detail != nullptr) (void)target_wake_factor(wake, ac.wake, t, tpp, tri);
-          f = 1.0;
-          induced_T = Vec3(0.0, 0.0, -2.0 * flow.v_i0);
-          break;
-        case InterferenceModel::helisim:
-          if (detail != nullptr) (void)target_wake_factor(wake, ac.wake, t, tpp, tri);
-          if (static_cast<WakeTarget>(t) == WakeTarget::ht) {
-            const double k =
-                helisim_downwash_ratio(flow, p_T, ac.wake.interference.helisim_downwash_ratio);
-            f = k > 0.0 ? 1.0 : 0.0;
-            induced_T = Vec3(0.0, 0.0, -k * flow.v_i0);
-          }
-          break;
-      }
-      induced_B[ts] = tpp.R_TB.transpose() * induced_T;
-      if (detail != nullptr) {
-        detail->factor[ts] = f;
-        detail->induced_B[ts] = induced_B[ts];
-      }
-      auto& result = ev.components[static_cast<std::size_t>(comp)];
-      result.factor = f;
-      result.induced_B = induced_B[ts];
-      weight[ts] = active ? std::clamp(activation.a[ts], 0.0, 1.0) * f : 0.0;
-      check(std::isfinite(f) && induced_B[ts].allFinite(), kWakeStage[ts]);
+};
+WakeBlend wake_blend(const Aircraft& ac, const State& x, const WakeActivation& activation,
+                     const FlightState& fs, const FlapState& flap, EvaluationScratch* scratch,
+                     EvaluationDetail* detail, Evaluation& ev) noexcept {
+  WakeBlend out;
+  if (!wake_needed(ac, activation) && detail == nullptr) return out;
+  const RotorParams& mr = ac.main_rotor;
+  const WakeFrame frame = wake_frame(mr, flap, x[sx::lambda0], fs.v_air_B, fs.omega_B);
+  const TppTransform& tpp = frame.tpp;
+  // The wake is built in the caller's scratch (evaluation loops keep one: zeroing a fresh
+  // 50 kB per call was 2 % of a wake-on evaluation). build_wake overwrites every field it
+  // reads back (count, step, the valid stations), so the scratch's history does not matter.
+  WakeGeometry& delayed_wake = scratch->delayed_wake;
+  WakeGeometry& current_wake = detail != nullptr ? detail->wake : scratch->wake;
+  build_wake(frame.flow, ac.wake.options, current_wake);
+  // With a transport delay each target sees the wake of its own (delayed) inflow.
+  for (int t = 0; t < kWakeTargetCount; ++t) {
+    const auto ts = static_cast<std::size_t>(t);
+    const Component comp = kWakeTargetComponent[ts];
+    const bool affected = ac.wake_affected[static_cast<std::size_t>(comp)];
+    const bool active = affected && activation.a[ts] > 0.0;
+    if (!active && detail == nullptr) continue;
+    WakeFlow flow = frame.flow;
+    const WakeGeometry* wake_ptr = &current_wake;
+    if (activation.wake_lambda0) {
+      flow.v_i0 = (*activation.wake_lambda0)[ts] * mr.tip_speed;
+      build_wake(flow, ac.wake.options, delayed_wake);
+      wake_ptr = &delayed_wake;
     }
-    if (detail != nullptr) detail->tpp = tpp;
+    const WakeGeometry& wake = *wake_ptr;
+    std::span<WakeTriangleDetail> tri;
+    if (detail != nullptr) {
+      detail->triangles[ts].resize(wake_target_elements(ac.wake, t));
+      tri = detail->triangles[ts];
+    }
+    const Vec3 p_T = tpp.R_TB * (ac.wake.reference_B[ts] - tpp.hub_B);
+    double f = 0.0;
+    Vec3 induced_T = Vec3::Zero();
+    switch (ac.wake.interference.model) {
+      case InterferenceModel::paper:
+        f = target_wake_factor(wake, ac.wake, t, tpp, tri);
+        induced_T = wake.induced_velocity_T(p_T);
+        break;
+      case InterferenceModel::immersed:
+        // evaluate_detail still shows the paper's per-triangle geometry; the factor is 1.
+        if (detail != nullptr) (void)target_wake_factor(wake, ac.wake, t, tpp, tri);
+        f = 1.0;
+        induced_T = Vec3(0.0, 0.0, -2.0 * flow.v_i0);
+        break;
+      case InterferenceModel::helisim:
+        if (detail != nullptr) (void)target_wake_factor(wake, ac.wake, t, tpp, tri);
+        if (static_cast<WakeTarget>(t) == WakeTarget::ht) {
+          const double k =
+              helisim_downwash_ratio(flow, p_T, ac.wake.interference.helisim_downwash_ratio);
+          f = k > 0.0 ? 1.0 : 0.0;
+          induced_T = Vec3(0.0, 0.0, -k * flow.v_i0);
+        }
+        break;
+    }
+    out.induced_B[ts] = tpp.R_TB.transpose() * induced_T;
+    if (detail != nullptr) {
+      detail->factor[ts] = f;
+      detail->induced_B[ts] = out.induced_B[ts];
+    }
+    auto& result = ev.components[static_cast<std::size_t>(comp)];
+    result.factor = f;
+    result.induced_B = out.induced_B[ts];
+    out.weight[ts] = active ? std::clamp(activation.a[ts], 0.0, 1.0) * f : 0.0;
+    note_finite(ev, std::isfinite(f) && out.induced_B[ts].allFinite(), kWakeStage[ts]);
   }
-  auto w_of = [&](WakeTarget t) { return weight[static_cast<std::size_t>(t)]; };
-  auto vi_of = [&](WakeTarget t) { return induced_B[static_cast<std::size_t>(t)]; };
+  if (detail != nullptr) detail->tpp = tpp;
+  return out;
+}
 
-  // Tail rotor: rigid blades, uniform inflow; in the wake its hub sees the induced velocity.
+// Stage 3: tail rotor (rigid blades, uniform inflow); in the wake its hub sees the induced
+// velocity.
+struct TailRotorStage {
+  RotorLoads loads;
+  double inflow_dot = 0.0;
+};
+TailRotorStage tail_rotor_stage(const Aircraft& ac, const State& x, const Controls& u,
+                                const FlightState& fs, const WakeBlend& wb,
+                                EvaluationDetail* detail, Evaluation& ev) noexcept {
   const RotorParams& tr = ac.tail_rotor;
-  const InflowState tr_inflow{x[sx::lambda0_tr], 0.0, 0.0};
-  const BladePitch tr_pitch{u[cu::theta0_tr], 0.0, 0.0};
+  const InflowState inflow{x[sx::lambda0_tr], 0.0, 0.0};
+  const BladePitch pitch{u[cu::theta0_tr], 0.0, 0.0};
   // A target wholly in the wake with full activation (w == 1) needs only its wake-side loads:
   // (1 - 1) F_free + 1 F_wake is F_wake exactly, so the free-side evaluation is skipped on the
   // hot path (evaluate_detail still computes it: its per-element data are the free side's).
-  const HubMotion tr_hub = hub_motion(tr, v_air_B, omega_B, rho);
-  const double w_tr = w_of(WakeTarget::tr);
-  RotorLoads tr_loads;
-  if (w_tr < 1.0 || detail != nullptr)
-    tr_loads = rotor_loads(tr, tr_hub, FlapState{}, tr_inflow, tr_pitch,
-                           detail != nullptr ? detail->tail_rotor_elements.data() : nullptr);
-  HubMotion tr_hub_used = tr_hub;
-  if (w_tr > 0.0) {
-    const HubMotion tr_hub_wake = hub_motion(tr, v_air_B - vi_of(WakeTarget::tr), omega_B, rho);
-    const RotorLoads wake_loads = rotor_loads(tr, tr_hub_wake, FlapState{}, tr_inflow, tr_pitch);
-    if (w_tr < 1.0) {
-      tr_loads = blend(tr_loads, wake_loads, w_tr);
-      tr_hub_used.velocity_H = (1.0 - w_tr) * tr_hub.velocity_H + w_tr * tr_hub_wake.velocity_H;
+  const HubMotion hub = hub_motion(tr, fs.v_air_B, fs.omega_B, fs.rho);
+  const auto t = static_cast<std::size_t>(WakeTarget::tr);
+  const double w = wb.weight[t];
+  TailRotorStage s;
+  if (w < 1.0 || detail != nullptr)
+    s.loads = rotor_loads(tr, hub, FlapState{}, inflow, pitch,
+                          detail != nullptr ? detail->tail_rotor_elements.data() : nullptr);
+  HubMotion hub_used = hub;
+  if (w > 0.0) {
+    const HubMotion hub_wake = hub_motion(tr, fs.v_air_B - wb.induced_B[t], fs.omega_B, fs.rho);
+    const RotorLoads wake_loads = rotor_loads(tr, hub_wake, FlapState{}, inflow, pitch);
+    if (w < 1.0) {
+      s.loads = blend(s.loads, wake_loads, w);
+      hub_used.velocity_H = (1.0 - w) * hub.velocity_H + w * hub_wake.velocity_H;
     } else {
-      tr_loads = wake_loads;
-      tr_hub_used.velocity_H = tr_hub_wake.velocity_H;
+      s.loads = wake_loads;
+      hub_used.velocity_H = hub_wake.velocity_H;
     }
   }
-  auto& tr_result = ev.components[static_cast<int>(Component::tail_rotor)];
-  tr_result.loads = rotor_body_loads(tr, tr_loads);
-  check(finite_loads(tr_result.loads), kLoadStage[static_cast<int>(Component::tail_rotor)]);
-  const double tr_inflow_dot =
-      uniform_inflow_derivative(tr, tr_loads, x[sx::lambda0_tr], tr_hub_used);
-  check(std::isfinite(tr_inflow_dot), "tail-rotor inflow derivative");
+  auto& result = ev.components[static_cast<int>(Component::tail_rotor)];
+  result.loads = rotor_body_loads(tr, s.loads);
+  note_finite(ev, finite_loads(result.loads), kLoadStage[static_cast<int>(Component::tail_rotor)]);
+  s.inflow_dot = uniform_inflow_derivative(tr, s.loads, x[sx::lambda0_tr], hub_used);
+  note_finite(ev, std::isfinite(s.inflow_dot), "tail-rotor inflow derivative");
+  return s;
+}
 
-  // Fuselage segments and lifting surfaces, each in its local flow; wake targets blended.
+// Stage 4: the airframe. Fuselage segments and lifting surfaces, each in its local flow, wake
+// targets blended; drag items (hub, landing gear; not wake targets).
+void airframe_stage(const Aircraft& ac, const FlightState& fs, const WakeBlend& wb,
+                    Evaluation& ev) noexcept {
   auto target_of = [](Component c) -> int {
     for (int t = 0; t < kWakeTargetCount; ++t)
       if (kWakeTargetComponent[static_cast<std::size_t>(t)] == c) return t;
     return -1;
   };
-  for (const BodySegment& seg : ac.segments) {
-    const Vec3 v_local = v_air_B + omega_B.cross(seg.ref_B);
-    const int t = target_of(seg.id);
-    const double w = t >= 0 ? weight[static_cast<std::size_t>(t)] : 0.0;
+  // Loads of one part in its local flow, blended with its wake-side loads by the target weight.
+  auto blended = [&](Component id, const Vec3& ref_B, auto&& loads_at) {
+    const Vec3 v_local = fs.v_air_B + fs.omega_B.cross(ref_B);
+    const int t = target_of(id);
+    const double w = t >= 0 ? wb.weight[static_cast<std::size_t>(t)] : 0.0;
     Loads loads;
     if (w > 0.0) {
-      const Loads wake = segment_loads(seg, v_local - induced_B[static_cast<std::size_t>(t)], rho);
-      loads = w < 1.0 ? blend(segment_loads(seg, v_local, rho), wake, w) : wake;
+      const Loads wake = loads_at(v_local - wb.induced_B[static_cast<std::size_t>(t)]);
+      loads = w < 1.0 ? blend(loads_at(v_local), wake, w) : wake;
     } else {
-      loads = segment_loads(seg, v_local, rho);
+      loads = loads_at(v_local);
     }
-    ev.components[static_cast<int>(seg.id)].loads = loads;
-    check(finite_loads(loads), kLoadStage[static_cast<std::size_t>(seg.id)]);
-  }
-  for (const LiftingSurface& surf : ac.surfaces) {
-    const Vec3 v_local = v_air_B + omega_B.cross(surf.ref_B);
-    const int t = target_of(surf.id);
-    const double w = t >= 0 ? weight[static_cast<std::size_t>(t)] : 0.0;
-    Loads loads;
-    if (w > 0.0) {
-      const Loads wake = surface_loads(surf, v_local - induced_B[static_cast<std::size_t>(t)], rho);
-      loads = w < 1.0 ? blend(surface_loads(surf, v_local, rho), wake, w) : wake;
-    } else {
-      loads = surface_loads(surf, v_local, rho);
-    }
-    ev.components[static_cast<int>(surf.id)].loads = loads;
-    check(finite_loads(loads), kLoadStage[static_cast<std::size_t>(surf.id)]);
-  }
+    ev.components[static_cast<std::size_t>(id)].loads = loads;
+    note_finite(ev, finite_loads(loads), kLoadStage[static_cast<std::size_t>(id)]);
+  };
+  for (const BodySegment& seg : ac.segments)
+    blended(seg.id, seg.ref_B, [&](const Vec3& v) { return segment_loads(seg, v, fs.rho); });
+  for (const LiftingSurface& surf : ac.surfaces)
+    blended(surf.id, surf.ref_B, [&](const Vec3& v) { return surface_loads(surf, v, fs.rho); });
+  const Loads items = drag_item_loads(ac, fs.v_air_B, fs.omega_B, fs.rho);
+  ev.components[static_cast<int>(Component::drag_items)].loads = items;
+  note_finite(ev, finite_loads(items), kLoadStage[static_cast<int>(Component::drag_items)]);
+}
 
-  // Drag items (hub, landing gear): not wake targets.
-  {
-    const Loads loads = drag_item_loads(ac, v_air_B, omega_B, rho);
-    ev.components[static_cast<int>(Component::drag_items)].loads = loads;
-    check(finite_loads(loads), kLoadStage[static_cast<int>(Component::drag_items)]);
-  }
-
-  // Totals.
+// Stage 5: totals, the coupled body and flap accelerations and the kinematics.
+// Unknowns y = [v_dot (3), omega_dot (3), beta_ddot (3)]:
+//   m v_dot - Nb S_beta e_B beta0_ddot                        = F - m omega x v
+//   I omega_dot - r_hub x (Nb S_beta e_B) beta0_ddot          = M - omega x I omega
+//   beta0_ddot - (S/I_b) e_H^T R (v_dot + omega_dot x r_hub)  = Omega^2 [m0 - lb2 beta0]
+//                                + (S/I_b)(e_H^T R (omega x v + omega x (omega x r_hub)) - g_z)
+//   beta1c_ddot - qdot_H = Omega^2 [m1c - (lb2 - 1) beta1c] - 2 Omega beta1s_dot + 2 Omega p_H
+//   beta1s_ddot - pdot_H = Omega^2 [m1s - (lb2 - 1) beta1s] + 2 Omega beta1c_dot - 2 Omega q_H
+// (e_H = z_H, e_B = R^T z_H: the collective blade inertia acts down the shaft.)
+void coupled_accelerations(const Aircraft& ac, const State& x, const FlightState& fs,
+                           const MainRotorStage& mrs, double tr_inflow_dot,
+                           Evaluation& ev) noexcept {
+  const double phi = x[sx::phi], theta = x[sx::theta];
+  const Vec3& omega_B = fs.omega_B;
+  const Vec3& v_B = fs.v_B;
   const Vec3 g_B = ac.gravity * Vec3(-std::sin(theta), std::sin(phi) * std::cos(theta),
                                      std::cos(phi) * std::cos(theta));
   ev.gravity.force_B = ac.mass * g_B;
   ev.total = ev.gravity;
   for (const auto& c : ev.components) ev.total += c.loads;
 
-  // Coupled body and flap accelerations: unknowns y = [v_dot (3), omega_dot (3), beta_ddot (3)].
-  //   m v_dot - Nb S_beta e_B beta0_ddot                        = F - m omega x v
-  //   I omega_dot - r_hub x (Nb S_beta e_B) beta0_ddot          = M - omega x I omega
-  //   beta0_ddot - (S/I_b) e_H^T R (v_dot + omega_dot x r_hub)  = Omega^2 [m0 - lb2 beta0]
-  //                                + (S/I_b)(e_H^T R (omega x v + omega x (omega x r_hub)) - g_z)
-  //   beta1c_ddot - qdot_H = Omega^2 [m1c - (lb2 - 1) beta1c] - 2 Omega beta1s_dot + 2 Omega p_H
-  //   beta1s_ddot - pdot_H = Omega^2 [m1s - (lb2 - 1) beta1s] + 2 Omega beta1c_dot - 2 Omega q_H
-  // (e_H = z_H, e_B = R^T z_H: the collective blade inertia acts down the shaft.)
+  const RotorParams& mr = ac.main_rotor;
+  const FlapState& flap = mrs.flap;
   const double Om = mr.omega, Om2 = Om * Om;
   const double lb2 = mr.lambda_beta_sq;
   const double S_over_I = mr.blade_first_moment / mr.flap_inertia;
   const Vec3 e_B = mr.R_HB.row(2).transpose();
-  const Vec3 omega_H = mr_hub.omega_H;
+  const Vec3 omega_H = mrs.hub.omega_H;
 
   const Eigen::Matrix<double, 9, 9> M = coupled_mass_matrix(ac);
   Eigen::Matrix<double, 9, 1> rhs;
@@ -402,13 +431,13 @@ Evaluation evaluate_impl(const Aircraft& ac, const State& x, const Controls& u,
   rhs.segment<3>(3) = ev.total.moment_B - omega_B.cross(ac.inertia * omega_B);
   const double a_known_z = e_B.dot(omega_B.cross(v_B) + omega_B.cross(omega_B.cross(mr.hub_B)));
   const double g_z = e_B.dot(g_B);
-  rhs(6) = Om2 * (mr_loads.flap_m0 - lb2 * flap.beta0) + S_over_I * (a_known_z - g_z);
-  rhs(7) = Om2 * (mr_loads.flap_m1c - (lb2 - 1.0) * flap.beta1c) - 2.0 * Om * flap.beta1s_dot +
+  rhs(6) = Om2 * (mrs.loads.flap_m0 - lb2 * flap.beta0) + S_over_I * (a_known_z - g_z);
+  rhs(7) = Om2 * (mrs.loads.flap_m1c - (lb2 - 1.0) * flap.beta1c) - 2.0 * Om * flap.beta1s_dot +
            2.0 * Om * omega_H.x();
-  rhs(8) = Om2 * (mr_loads.flap_m1s - (lb2 - 1.0) * flap.beta1s) + 2.0 * Om * flap.beta1c_dot -
+  rhs(8) = Om2 * (mrs.loads.flap_m1s - (lb2 - 1.0) * flap.beta1s) + 2.0 * Om * flap.beta1c_dot -
            2.0 * Om * omega_H.y();
   const Eigen::Matrix<double, 9, 1> acc = M.partialPivLu().solve(rhs);
-  check(acc.allFinite(), "body and flap accelerations (coupled 9x9 solve)");
+  note_finite(ev, acc.allFinite(), "body and flap accelerations (coupled 9x9 solve)");
 
   // Kinematics.
   const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta), tt = std::tan(theta);
@@ -418,38 +447,58 @@ Evaluation evaluate_impl(const Aircraft& ac, const State& x, const Controls& u,
   xd[sx::psi] = (omega_B.y() * sf + omega_B.z() * cf) / ct;
   xd.segment<3>(sx::p) = acc.segment<3>(3);
   xd.segment<3>(sx::u) = acc.segment<3>(0);
-  xd.segment<3>(sx::x) = R_BE.transpose() * v_B;
+  xd.segment<3>(sx::x) = fs.R_BE.transpose() * v_B;
   xd[sx::beta0] = flap.beta0_dot;
   xd[sx::beta1c] = flap.beta1c_dot;
   xd[sx::beta1s] = flap.beta1s_dot;
   xd[sx::beta0_dot] = acc(6);
   xd[sx::beta1c_dot] = acc(7);
   xd[sx::beta1s_dot] = acc(8);
-  xd[sx::lambda0] = mr_inflow_dot.lambda0;
-  xd[sx::lambda1c] = mr_inflow_dot.lambda1c;
-  xd[sx::lambda1s] = mr_inflow_dot.lambda1s;
+  xd[sx::lambda0] = mrs.inflow_dot.lambda0;
+  xd[sx::lambda1c] = mrs.inflow_dot.lambda1c;
+  xd[sx::lambda1s] = mrs.inflow_dot.lambda1s;
   xd[sx::lambda0_tr] = tr_inflow_dot;
+}
+
+RotorSummary rotor_summary(const RotorLoads& l) noexcept {
+  RotorSummary s;
+  s.thrust_n = l.thrust;
+  s.torque_nm = l.torque;
+  s.power_w = l.power;
+  s.ct = l.ct;
+  s.mu = l.mu;
+  s.mu_z = l.mu_z;
+  return s;
+}
+
+// The model as named stages: flight state, main rotor (loads and inflow), wake blend, tail
+// rotor, airframe, coupled accelerations and kinematics, summaries. `scratch` may be null only
+// when the wake is not built (wake_needed false, no detail).
+Evaluation evaluate_impl(const Aircraft& ac, const State& x, const Controls& u,
+                         const Environment& env, const WakeActivation& activation,
+                         EvaluationScratch* scratch, EvaluationDetail* detail) noexcept {
+  Evaluation ev;
+  note_finite(ev, x.allFinite(), "input state");
+  note_finite(ev, u.allFinite(), "input controls");
+  const FlightState fs = flight_state(x, env);
+  ev.density = fs.rho;
+  const MainRotorStage mrs = main_rotor_stage(ac, x, u, fs, detail, ev);
+  const WakeBlend wb = wake_blend(ac, x, activation, fs, mrs.flap, scratch, detail, ev);
+  const TailRotorStage trs = tail_rotor_stage(ac, x, u, fs, wb, detail, ev);
+  airframe_stage(ac, fs, wb, ev);
+  coupled_accelerations(ac, x, fs, mrs, trs.inflow_dot, ev);
 
   // Summaries.
-  auto summarise = [](const RotorParams& rp, const RotorLoads& l, RotorSummary& s) {
-    s.thrust_n = l.thrust;
-    s.torque_nm = l.torque;
-    s.power_w = l.power;
-    s.ct = l.ct;
-    s.mu = l.mu;
-    s.mu_z = l.mu_z;
-    (void)rp;
-  };
-  summarise(mr, mr_loads, ev.main_rotor);
-  ev.main_rotor_flap_moments = {mr_loads.flap_m0, mr_loads.flap_m1c, mr_loads.flap_m1s};
-  summarise(tr, tr_loads, ev.tail_rotor);
+  ev.main_rotor = rotor_summary(mrs.loads);
+  ev.main_rotor_flap_moments = {mrs.loads.flap_m0, mrs.loads.flap_m1c, mrs.loads.flap_m1s};
+  ev.tail_rotor = rotor_summary(trs.loads);
   ev.total_power_w = total_power(ac, ev.main_rotor.power_w, ev.tail_rotor.power_w);
-  ev.main_rotor.skew_rad = mr_diag.skew;
-  ev.main_rotor.v_total = mr_diag.v_total;
-  ev.main_rotor.v_mass = mr_diag.v_mass;
-  ev.main_rotor.tpp_normal_B = mr.R_HB.transpose() * tpp_normal_H(flap);
-  if (detail != nullptr) detail->main_rotor_inflow = mr_diag;
-  check(xd.allFinite(), "kinematics");
+  ev.main_rotor.skew_rad = mrs.diag.skew;
+  ev.main_rotor.v_total = mrs.diag.v_total;
+  ev.main_rotor.v_mass = mrs.diag.v_mass;
+  ev.main_rotor.tpp_normal_B = ac.main_rotor.R_HB.transpose() * tpp_normal_H(mrs.flap);
+  if (detail != nullptr) detail->main_rotor_inflow = mrs.diag;
+  note_finite(ev, ev.x_dot.allFinite(), "kinematics");
   if (ev.non_finite_source != nullptr && fp_check_enabled())
     record_fp_fault(ev.non_finite_source, x, u);
   return ev;

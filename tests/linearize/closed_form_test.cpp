@@ -235,7 +235,7 @@ void cf_check_fuselage(const CfJson& doc, const CfPoint& pt, const std::string& 
   const double k = rho / (f["reference_density_kg_m3"].get<double>() *
                           std::pow(f["reference_speed_m_s"].get<double>(), 2));
   // Inside the fit range (the cross-flow blend starts at fit_range_deg): the model evaluates the
-  // polynomials themselves (docs/model.md §4), so the parts are their exact chain rule.
+  // polynomials themselves (docs/model.md §5), so the parts are their exact chain rule.
   ASSERT_LT(std::abs(alpha), f["fit_range_deg"].get<double>() * kDeg) << label;
   ASSERT_LT(std::abs(beta), f["fit_range_deg"].get<double>() * kDeg) << label;
 
