@@ -109,7 +109,7 @@ struct RotorParams {
 enum class InflowModel { pitt_peters, uniform_dynamic };
 
 /// A fuselage segment's share of the fuselage fit, evaluated in closed form at the flow angles
-/// (docs/model.md §4): inside +-fit_range the fit's cubics (X, Z, M in alpha; Y, L, N in
+/// (docs/model.md §5): inside +-fit_range the fit's cubics (X, Z, M in alpha; Y, L, N in
 /// beta), blended by a smoothstep over blend_width into a quadratic cross-flow drag outside.
 /// Evaluated exactly rather than from a sampled table, so its derivatives are the polynomial's
 /// own tangent (a 1-degree table with linear interpolation made them the slope of the cell the

@@ -1,11 +1,9 @@
 #pragma once
-// Interpolation tables: a uniform 1-D table with several channels (airfoils, surfaces) and a
-// rectilinear 2-D table with several channels (fuselage segments).
+// Interpolation tables: a uniform 1-D table with several channels (airfoils, surfaces).
 //
-// Edge behaviour (documented in docs/model.md): the 1-D airfoil tables span the full circle
-// [-pi, pi] and are evaluated periodically, so they have no edge; the 2-D tables span
-// alpha in [-pi, pi] (periodic) and beta in [-pi/2, pi/2], which together cover every flow
-// direction, and clamp beta at +-pi/2 (the pole, where the table is constant by construction).
+// Edge behaviour (documented in docs/model.md): the airfoil tables span the full circle
+// [-pi, pi] and are evaluated periodically, so they have no edge. (The fuselage fits are
+// evaluated in closed form: model/airframe.cpp.)
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -33,27 +31,6 @@ class PeriodicTable {
  private:
   std::vector<std::array<double, N>> samples_;
   double inv_step_ = 0.0;
-};
-
-/// Rectilinear 2-D table with 6 channels over (alpha, beta): alpha breakpoints span [-pi, pi]
-/// (periodic), beta breakpoints span [-pi/2, pi/2]; bilinear interpolation.
-class Table2D {
- public:
-  static constexpr int kChannels = 6;
-  using Values = std::array<double, kChannels>;
-  Table2D() = default;
-  /// `values[i * beta.size() + j]` holds the channels at (alpha[i], beta[j]). Breakpoints must be
-  /// strictly increasing (checked, std::invalid_argument).
-  Table2D(std::vector<double> alpha, std::vector<double> beta, std::vector<Values> values);
-
-  Values operator()(double alpha, double beta) const noexcept;
-
-  const std::vector<double>& alpha() const noexcept { return alpha_; }
-  const std::vector<double>& beta() const noexcept { return beta_; }
-
- private:
-  std::vector<double> alpha_, beta_;
-  std::vector<Values> values_;
 };
 
 /// Wraps an angle into [-pi, pi) (out-of-range angles: fmod).

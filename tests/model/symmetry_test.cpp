@@ -35,8 +35,8 @@ Environment mirror_env(Environment e) {
 }
 
 // Rounding only: both evaluations perform the same operations on numbers that differ at most in
-// sign, except the fuselage tables (the mirrored table is resampled, its bilinear weights t and
-// 1 − t round differently) and the trigonometry of negated angles. 1e-12 of the largest
+// sign (the mirrored fuselage cubics in beta, odd terms kept and even ones negated, evaluate to
+// the negated values exactly), except the trigonometry of negated angles. 1e-12 of the largest
 // derivative magnitude in the block (flap accelerations ~1e2-1e3) is still far above that.
 constexpr double kSymmetryRel = 1e-12;
 
