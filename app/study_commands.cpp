@@ -43,6 +43,7 @@ struct StudyArgs {
   int bode_points = 121;
   double climb_deg = 0.0, sideslip_deg = 0.0, turn_rate_deg_s = 0.0, altitude_m = 0.0;
   std::string interference, transport_delay;
+  std::string hq_boundaries;
   bool compare_interference = false;
   bool quiet = false, no_figures = false;
 };
@@ -64,6 +65,7 @@ reports::StudyRequest study_request(const StudyArgs& a) {
   if (!a.shard.empty()) std::tie(r.shard_index, r.shard_count) = reports::parse_shard(a.shard);
   r.quiet = a.quiet;
   r.figures = !a.no_figures;
+  r.hq_boundaries = a.hq_boundaries;
   return r;
 }
 
@@ -113,12 +115,13 @@ int run_compare_command(const CompareArgs& a) {
 struct MergeArgs {
   std::vector<std::string> shards;
   std::string out;
+  std::string hq_boundaries;
   bool quiet = false, no_figures = false;
 };
 
 int run_merge_command(const MergeArgs& a) {
   std::vector<fs::path> shards(a.shards.begin(), a.shards.end());
-  const int failed = reports::merge_shards(shards, a.out, !a.no_figures, a.quiet);
+  const int failed = reports::merge_shards(shards, a.out, !a.no_figures, a.quiet, a.hq_boundaries);
   std::cout << "report: " << (fs::path(a.out) / "report.md").string() << "\n";
   return failed > 0 ? 1 : 0;
 }
@@ -201,6 +204,11 @@ void register_study_commands(CLI::App& app, Handlers& handlers) {
     cmd->add_option("--turn-rate-deg-s", a->turn_rate_deg_s,
                     "Heading rate of a steady coordinated turn (deg/s, right positive)");
     cmd->add_option("--altitude-m", a->altitude_m, kAltitudeHelp);
+    cmd->add_option("--hq-boundaries", a->hq_boundaries,
+                    "Handling-qualities charts of your own (JSON, docs/handling_qualities.md; "
+                    "heliwake ships none): adds Level columns to handling_qualities.csv and a "
+                    "figure per chart (with --shard: give it to merge)")
+        ->excludes(shard);
     cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
     cmd->add_flag("--no-figures", a->no_figures,
                   "Write the gnuplot scripts but do not run gnuplot");
@@ -240,6 +248,8 @@ void register_study_commands(CLI::App& app, Handlers& handlers) {
     auto a = std::make_shared<MergeArgs>();
     cmd->add_option("shards", a->shards, "Shard folders")->required();
     cmd->add_option("--out", a->out, "Output folder")->required();
+    cmd->add_option("--hq-boundaries", a->hq_boundaries,
+                    "Handling-qualities charts of your own (as study --hq-boundaries)");
     cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
     cmd->add_flag("--no-figures", a->no_figures,
                   "Write the gnuplot scripts but do not run gnuplot");

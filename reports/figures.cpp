@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -426,6 +427,85 @@ Figure wake_figure(const StudyData& d, double speed) {
   return f;
 }
 
+/// Text of the user's for a gnuplot string: printable ASCII without quotes or backslashes, at
+/// most 100 characters.
+std::string hq_plain(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    if (out.size() >= 100) {
+      out += "...";
+      break;
+    }
+    out += (ch >= 0x20 && ch < 0x7f && ch != '\'' && ch != '"' && ch != '\\') ? ch : '?';
+  }
+  return out;
+}
+
+/// --hq-boundaries: chart `index` of the user's file with the measured points it applies to.
+Figure hq_figure(const StudyData& d, std::size_t index) {
+  const analysis::HqBoundaries& b = d.hq->boundaries;
+  const analysis::HqChart& chart = b.charts[index];
+  const bool bandwidth = chart.plane == analysis::HqPlane::kBandwidth;
+  const std::string title = "handling-qualities chart " + chart.name +
+                            " (user boundaries): " + chart.subject + ", task class " +
+                            chart.task_class + ", " + format_number(chart.speed_from_kt) +
+                            " to below " + format_number(chart.speed_below_kt) + " kt";
+  Figure f{"hq_" + chart.name, title, "", ""};
+  std::string s =
+      header(f.name, title,
+             f.name + ".dat (the chart's polygons; points of ../handling_qualities.csv)", 900, 650);
+  // Two title lines (double quotes: the \\n is a line break); the file's text is plain ASCII.
+  s += "set title \"" + hq_plain(d.case_info.name) + ": chart " + chart.name +
+       " (user boundaries)\\n" + chart.subject + ", task class " + chart.task_class + ", " +
+       format_number(chart.speed_from_kt) + " <= V < " + format_number(chart.speed_below_kt) +
+       " kt\"\n";
+  s += "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n";
+  s += "set label 1 'boundaries: " + hq_plain(chart.source) + "' at screen 0.01,0.015 font ',8'\n";
+  s += bandwidth ? "set xlabel 'omega_BW (rad/s)'\nset ylabel 'tau_p (s)'\n"
+                 : "set xlabel 'damping ratio (-)'\nset ylabel 'omega_n (rad/s)'\n";
+  static const char* const level_colour[] = {"", "#1a9850", "#fdae61", "#d73027"};
+  std::vector<std::string> lines;
+  int block = 0;
+  bool titled[4] = {false, false, false, false};
+  for (std::size_t k = 0; k < chart.polygons.size(); ++k) {
+    const analysis::HqPolygon& p = chart.polygons[k];
+    std::vector<std::vector<double>> cols(2);
+    for (const auto& v : p.vertices) {
+      cols[0].push_back(v[0]);
+      cols[1].push_back(v[1]);
+    }
+    const std::string level = std::to_string(p.level);
+    // One key entry per Level.
+    lines.push_back("'" + f.name + ".dat' index " + std::to_string(block) +
+                    " using 1:2 with lines lw 2 dt 2 lc rgb '" + level_colour[p.level] + "' " +
+                    (titled[p.level] ? std::string("notitle") : "title 'Level " + level + "'"));
+    titled[p.level] = true;
+    data_block(f.data, block, "polygon " + std::to_string(k) + ", Level " + level + " (x y)", cols);
+  }
+  for (const auto& c : d.configs) {
+    std::vector<std::vector<double>> cols(3);
+    for (const HqMeasured& m : hq_measured(c, b))
+      if (analysis::find_hq_chart(b, m.plane, m.subject, chart.task_class, m.speed_kt) ==
+              static_cast<int>(index) &&
+          std::isfinite(m.x) && std::isfinite(m.y)) {
+        cols[0].push_back(m.x);
+        cols[1].push_back(m.y);
+        cols[2].push_back(m.speed_kt);
+      }
+    if (cols[0].empty()) continue;
+    lines.push_back(indexed(f.name, block, "1:2",
+                            "with points pt 7 ps 1 lc rgb '" + colour(c.config) + "'", c.config));
+    lines.push_back("'" + f.name + ".dat' index " + std::to_string(block) +
+                    " using 1:2:(sprintf('%g kt', $3)) with labels offset 1.5,0.6 font ',8' "
+                    "tc rgb '" +
+                    colour(c.config) + "' notitle");
+    data_block(f.data, block, c.config + " measured points (x y speed_kt)", cols);
+  }
+  s += plot(lines);
+  f.script = s;
+  return f;
+}
+
 }  // namespace
 
 std::vector<Figure> figure_scripts(const StudyData& d) {
@@ -451,6 +531,8 @@ std::vector<Figure> figure_scripts(const StudyData& d) {
     out.push_back(doublet_figure(d, std::string(info.name)));
   if (d.find("off") != nullptr && wake_on)
     for (int k = 0; k < model::kWakeTargetCount; ++k) out.push_back(loads_figure(d, k));
+  if (d.hq)
+    for (std::size_t i = 0; i < d.hq->boundaries.charts.size(); ++i) out.push_back(hq_figure(d, i));
   return out;
 }
 

@@ -534,6 +534,7 @@ FolderSummary assemble_study(const fs::path& dir, const StudySettings& settings,
   StudyData d;
   d.settings = settings;
   d.case_info = info;
+  d.hq = options.hq;
   const std::string expected = dump_json(settings_to_json(settings));
   for (const auto& config : settings.configs) {
     if (loaded != nullptr) {
@@ -572,6 +573,9 @@ StudyOutcome run_study(const StudyRequest& request) {
   const model::Aircraft aircraft =
       with_interference(model::load_case(request.case_path), request.settings);
   CaseInfo info{request.case_path, aircraft.name, sha256_file_hex(request.case_path)};
+  // The handling-qualities charts: validated before the folder is touched.
+  const std::shared_ptr<const HqInput> hq =
+      request.hq_boundaries.empty() ? nullptr : load_hq_input(request.hq_boundaries);
   const double init_s = seconds_since(t0);
   const bool shard = request.shard_count > 0;
   fs::path dir = request.out_dir;
@@ -625,6 +629,7 @@ StudyOutcome run_study(const StudyRequest& request) {
     FolderOptions options;
     options.figures = request.figures;
     options.jobs = request.jobs;
+    options.hq = hq;
     if (!request.quiet) options.progress = [](const std::string& s) { say_line(s); };
     const FolderSummary summary =
         assemble_study(dir, request.settings, info, options, &times.results);
@@ -672,11 +677,13 @@ StudyOutcome run_study(const StudyRequest& request) {
   return outcome;
 }
 
-int merge_shards(const std::vector<fs::path>& shards, const fs::path& out, bool figures,
-                 bool quiet) {
+int merge_shards(const std::vector<fs::path>& shards, const fs::path& out, bool figures, bool quiet,
+                 const std::string& hq_boundaries) {
   install_interrupt_handlers();
   const auto t0 = Clock::now();
   if (shards.empty()) throw std::invalid_argument("merge: no shard folders given");
+  const std::shared_ptr<const HqInput> hq =
+      hq_boundaries.empty() ? nullptr : load_hq_input(hq_boundaries);
   std::string settings_text, sha;
   Json first;
   std::map<std::string, fs::path> source;  // config -> shard folder
@@ -745,6 +752,7 @@ int merge_shards(const std::vector<fs::path>& shards, const fs::path& out, bool 
     write_atomic(config_file(out, c), read_text(config_file(source[c], c)));
   FolderOptions options;
   options.figures = figures;
+  options.hq = hq;
   if (!quiet) options.progress = [](const std::string& s) { say_line(s); };
   const FolderSummary summary = assemble_study(out, settings, info, options);
   Json timing;

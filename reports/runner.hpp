@@ -42,6 +42,9 @@ struct StudyRequest {
   int shard_count = 0;  ///< N
   bool quiet = false;
   bool figures = true;
+  /// --hq-boundaries FILE.json: the user's handling-qualities charts ("" none;
+  /// reports/hq_charts.hpp). Read and validated before anything is written; not used by a shard.
+  std::string hq_boundaries;
 };
 
 struct StudyOutcome {
@@ -82,8 +85,8 @@ void clean_study_folder(const std::filesystem::path& dir);
 /// Merges shard folders into `out` (configs/*.json copied byte for byte, then assemble_study):
 /// the result is byte-identical to the single run (timing.json apart). Throws
 /// std::invalid_argument if the shards disagree (case, settings), overlap or miss a
-/// configuration. Returns the number of failed points.
+/// configuration. Returns the number of failed points. `hq_boundaries`: as StudyRequest's.
 int merge_shards(const std::vector<std::filesystem::path>& shards, const std::filesystem::path& out,
-                 bool figures, bool quiet);
+                 bool figures, bool quiet, const std::string& hq_boundaries = {});
 
 }  // namespace heliwake::reports

@@ -585,6 +585,7 @@ std::string derivatives_csv(const StudyData& d) {
 // ---- handling_qualities.csv ----------------------------------------------------------------
 
 std::string handling_qualities_csv(const StudyData& d) {
+  if (d.hq) return handling_qualities_levels_csv(d.configs, *d.hq);
   CsvText csv{"speed_kt",
               "config",
               "axis",
@@ -753,6 +754,7 @@ std::string study_json(const StudyData& d, const std::vector<std::string>& files
   j["case"] = {
       {"path", d.case_info.path}, {"name", d.case_info.name}, {"sha256", d.case_info.sha256}};
   j["settings"] = settings_to_json(d.settings);
+  if (d.hq) j["hq_boundaries"] = hq_json(*d.hq);
   // Summary: every failed point by name.
   int points = 0;
   Json failed = Json::array(), unlinearized = Json::array();

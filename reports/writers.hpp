@@ -3,10 +3,12 @@
 // configurations' results only, so that every byte except timing.json depends only on the inputs.
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "reports/hq_charts.hpp"
 #include "reports/study.hpp"
 
 namespace heliwake::reports {
@@ -23,6 +25,10 @@ struct StudyData {
   StudySettings settings;
   CaseInfo case_info;
   std::vector<ConfigResult> configs;
+  /// --hq-boundaries: the user's handling-qualities charts (nullptr without the option, and then
+  /// no file of the folder mentions them): Level columns in handling_qualities.csv, one figure
+  /// per chart, the file in study.json (reports/hq_charts.hpp).
+  std::shared_ptr<const HqInput> hq;
   /// The configuration called `name`, or nullptr.
   const ConfigResult* find(std::string_view name) const;
 };
@@ -85,6 +91,8 @@ struct FolderOptions {
   bool figures = true;  ///< run gnuplot on the scripts (the scripts are always written)
   int jobs = 1;         ///< processes at a time (table writers and gnuplot)
   Progress progress;
+  /// --hq-boundaries (nullptr: none); assemble_study puts it into StudyData::hq.
+  std::shared_ptr<const HqInput> hq;
 };
 
 struct FolderSummary {
