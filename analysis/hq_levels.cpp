@@ -194,7 +194,8 @@ HqChart read_chart(JsonReader& reader, const Json& cj, const std::string& cpath)
     c.speed_from_kt = o.number("speed_from_kt", JsonReader::between(0.0, 400.0));
     c.speed_below_kt = o.number("speed_below_kt", JsonReader::positive());
     if (o.has("speed_from_kt") && o.has("speed_below_kt") && scalars["speed_from_kt"].is_number() &&
-        scalars["speed_below_kt"].is_number() && !(c.speed_below_kt > c.speed_from_kt))
+        scalars["speed_below_kt"].is_number() && c.speed_below_kt > 0 &&
+        !(c.speed_below_kt > c.speed_from_kt))
       reader.error(o.path("speed_below_kt"), c.speed_below_kt,
                    "must be > speed_from_kt = " + model::format_value(c.speed_from_kt) +
                        " (the chart applies for speed_from_kt <= V < speed_below_kt)");
