@@ -70,7 +70,7 @@ void check_polygon(JsonReader& reader, const std::string& path, const std::vecto
     reader.error(
         path + "[" + std::to_string(n - 1) + "]",
         "[" + model::format_value(v.back()[0]) + "," + model::format_value(v.back()[1]) + "]",
-        "the polygon must be closed: the last vertex repeats the first");
+        "the polygon must be closed: the last vertex must repeat the first");
     return;
   }
   for (std::size_t i = 1; i < n; ++i)

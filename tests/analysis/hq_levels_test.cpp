@@ -340,3 +340,24 @@ TEST(HqLevels, ChartSelectionByPlaneSubjectClassAndSpeed) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(HqBoundaries, ShippedSchemaNamesTheLoadersValues) {
+  // docs/hq_boundaries.schema.json must not drift from the loader's lists.
+  std::ifstream in(std::string(HELIWAKE_SOURCE_DIR) + "/docs/hq_boundaries.schema.json");
+  const Json s = Json::parse(in);
+  const Json& chart = s.at("$defs").at("chart").at("properties");
+  std::vector<std::string> axes, modes;
+  for (const auto& a : kHqAxes) axes.emplace_back(a);
+  for (const auto& m : kHqMidTermModes) modes.emplace_back(m);
+  EXPECT_EQ(chart.at("axis").at("enum").get<std::vector<std::string>>(), axes);
+  EXPECT_EQ(chart.at("mode").at("enum").get<std::vector<std::string>>(), modes);
+  EXPECT_EQ(
+      chart.at("plane").at("enum").get<std::vector<std::string>>(),
+      (std::vector<std::string>{std::string(kHqBandwidthPlane), std::string(kHqMidTermPlane)}));
+  EXPECT_EQ(s.at("properties").at("format").at("const"), kHqBoundariesFormat);
+  EXPECT_EQ(s.at("properties").at("format_version").at("const"), kHqBoundariesFormatVersion);
+}
+
+}  // namespace

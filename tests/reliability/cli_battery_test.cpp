@@ -331,6 +331,22 @@ std::vector<Case> cases() {
                "error: {dir}/case.json: main_rotor.radius_m = 0: must be > 0\n",
                2,
                edited_case([](json& j) { j["main_rotor"]["radius_m"] = 0; })});
+  // ---- --hq-boundaries (docs/handling_qualities.md): checked before the folder is made ------
+  c.push_back({"HqBoundariesMissingFile", study({"--hq-boundaries", "{dir}/nope.json"}),
+               "error: {dir}/nope.json: cannot read file\n"});
+  c.push_back({"HqBoundariesPolygonNotClosed", study({"--hq-boundaries", "{dir}/hq.json"}),
+               "error: {dir}/hq.json: charts[0].polygons[0].vertices[3] = [0,1]: the polygon "
+               "must be closed: the last vertex must repeat the first\n",
+               2, [](const fs::path& d) {
+                 json j = read_json(kSource + "/tests/reports/hq_boundaries_synthetic.json");
+                 j["charts"] = json::array({j["charts"][6]});
+                 j["charts"][0]["polygons"][0]["vertices"] =
+                     json::parse("[[0,0],[10,0],[10,1],[0,1]]");
+                 write_text(d / "hq.json", j.dump(2));
+               }});
+  c.push_back({"HqBoundariesWithShard",
+               study({"--hq-boundaries", "{dir}/hq.json", "--shard", "1/2"}),
+               std::string("--shard excludes --hq-boundaries\n") + kHelp});
   // ---- output folders that cannot be written -----------------------------------------------
   c.push_back({"StudyOutIsAFile",
                {"study", "{case}", "--quiet", "--no-figures", "--out", "{dir}/plain.txt"},
