@@ -449,7 +449,7 @@ Figure hq_figure(const StudyData& d, std::size_t index) {
   const std::string title = "handling-qualities chart " + chart.name +
                             " (user boundaries): " + chart.subject + ", task class " +
                             chart.task_class + ", " + format_number(chart.speed_from_kt) +
-                            " to below " + format_number(chart.speed_below_kt) + " kt";
+                            " <= V < " + format_number(chart.speed_below_kt) + " kt";
   Figure f{"hq_" + chart.name, title, "", ""};
   std::string s =
       header(f.name, title,

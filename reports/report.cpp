@@ -41,6 +41,45 @@ std::string complex_text(double re, double im) {
   return buf;
 }
 
+/// A user's text in one Markdown table cell: no '|', no line breaks.
+std::string hq_cell(const std::string& text) {
+  std::string out;
+  for (const char ch : text) out += ch == '|' ? '/' : (ch == '\n' || ch == '\r') ? ' ' : ch;
+  return out;
+}
+
+/// --hq-boundaries: how many points of each chart fall in each Level.
+std::string hq_section(const StudyData& d) {
+  const analysis::HqBoundaries& b = d.hq->boundaries;
+  std::vector<std::array<int, 4>> count(b.charts.size(), std::array<int, 4>{});
+  const std::vector<std::string> classes = b.task_classes();
+  for (const auto& c : d.configs)
+    for (const HqMeasured& m : hq_measured(c, b))
+      for (const std::string& task_class : classes) {
+        const analysis::HqLevel l =
+            analysis::hq_level(b, {m.plane, m.subject, task_class, m.speed_kt, m.x, m.y});
+        if (l.chart >= 0) ++count[static_cast<std::size_t>(l.chart)][l.level];
+      }
+  std::ostringstream o;
+  o << "## Handling-qualities Levels on your charts\n\n"
+    << "Boundaries from " << d.hq->path << " (SHA-256 " << d.hq->sha256
+    << "), not heliwake's (it ships none): " << hq_cell(b.source)
+    << ". Points: the detail speeds' attitude bandwidth and phase delay and the mid-term modes "
+       "the charts name, every configuration (docs/handling_qualities.md); each point's Level "
+       "is in handling_qualities.csv (`level`).\n\n"
+    << "| chart | applies to | source | Level 1 | Level 2 | Level 3 | no Level |\n"
+    << "|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < b.charts.size(); ++i) {
+    const analysis::HqChart& c = b.charts[i];
+    o << "| " << c.name << " | " << c.subject << ", " << c.task_class << ", "
+      << format_number(c.speed_from_kt) << " <= V < " << format_number(c.speed_below_kt) << " kt | "
+      << hq_cell(c.source) << " | " << count[i][1] << " | " << count[i][2] << " | " << count[i][3]
+      << " | " << count[i][0] << " |\n";
+  }
+  o << "\n";
+  return o.str();
+}
+
 }  // namespace
 
 std::string report_markdown(const StudyData& d, const FigureSet& figures) {
@@ -279,6 +318,8 @@ std::string report_markdown(const StudyData& d, const FigureSet& figures) {
   }
   o << "\nA hingeless rotor has little frequency separation between the residualised rotor "
        "modes and the body modes (about 1): reported, not gated (DESIGN.md §5).\n\n";
+
+  if (d.hq) o << hq_section(d);
 
   // Figures.
   o << "## Figures\n\n";

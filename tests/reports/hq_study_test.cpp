@@ -220,6 +220,20 @@ TEST_F(HqStudy, LevelColumnAgreesWithAnIndependentClassification) {
     levels_seen.insert(row[level]);
   }
   EXPECT_EQ(bandwidth_rows, p.rows);
+  // report.md counts each chart's points per Level as the CSV has them.
+  const std::string report = read_text(charted() / "report.md");
+  EXPECT_NE(report.find("## Handling-qualities Levels on your charts"), std::string::npos);
+  for (const HqTestChart& t : kHqTestCharts) {
+    int n[4] = {0, 0, 0, 0};
+    for (const auto& row : c.rows)
+      if (row[chart] == t.name) ++n[row[level].empty() ? 0 : std::stoi(row[level])];
+    const std::size_t at = report.find("| " + t.name + " | ");
+    ASSERT_NE(at, std::string::npos) << t.name;
+    const std::string line = report.substr(at, report.find('\n', at) - at);
+    EXPECT_TRUE(line.ends_with(" | " + std::to_string(n[1]) + " | " + std::to_string(n[2]) + " | " +
+                               std::to_string(n[3]) + " | " + std::to_string(n[0]) + " |"))
+        << line;
+  }
   // Hover: two coupled oscillations; 40 kt: phugoid and Dutch roll (each once per class).
   EXPECT_EQ(mid_term, 8u);
   // The synthetic boxes put the points in every Level and outside every chart.
