@@ -14,6 +14,9 @@ using model::JsonReader;
 using Json = nlohmann::json;
 
 constexpr std::size_t kMaxCharts = 1000, kMaxPolygons = 100, kMaxVertices = 1000;
+/// Largest vertex coordinate: far beyond any bandwidth, delay, damping or frequency, and small
+/// enough that the shape checks and the boundary tolerance cannot overflow.
+constexpr double kMaxCoordinate = 1e6;
 /// "On the boundary": within this fraction of the polygon's bounding-box diagonal.
 constexpr double kBoundaryTolerance = 1e-12;
 
@@ -134,9 +137,12 @@ std::vector<HqVertex> read_vertices(JsonReader& reader, const Json* j, const std
   for (std::size_t i = 0; i < j->size(); ++i) {
     const Json& e = (*j)[i];
     bool good = e.is_array() && e.size() == 2 && e[0].is_number() && e[1].is_number();
-    if (good) good = std::isfinite(e[0].get<double>()) && std::isfinite(e[1].get<double>());
+    if (good)
+      good = std::abs(e[0].get<double>()) <= kMaxCoordinate &&
+             std::abs(e[1].get<double>()) <= kMaxCoordinate;
     if (!good) {
-      reader.error(vertex_path(path, i), hq_short(e), "must be a vertex [x, y] of finite numbers");
+      reader.error(vertex_path(path, i), hq_short(e),
+                   "must be a vertex [x, y] of numbers of magnitude at most 1e6");
       ok = false;
       continue;
     }

@@ -141,7 +141,9 @@ TEST(HqBoundaries, EachFieldHasItsMessage) {
   expect_error(with(m, "/charts/0/polygons/0/vertices/2", Json::parse("[1, 1, 1]")),
                "charts[0].polygons[0].vertices[2]", "must be a vertex [x, y]");
   expect_error(with(m, "/charts/0/polygons/0/vertices/2/0", "1"),
-               "charts[0].polygons[0].vertices[2]", "finite numbers");
+               "charts[0].polygons[0].vertices[2]", "numbers of magnitude at most 1e6");
+  expect_error(with(m, "/charts/0/polygons/0/vertices/2/1", 2e6),
+               "charts[0].polygons[0].vertices[2]", "numbers of magnitude at most 1e6");
   // Shape: closed, no zero-length edge, simple.
   expect_error(with(m, "/charts/0/polygons/0/vertices/4", Json::parse("[0, 0.5]")),
                "charts[0].polygons[0].vertices[4]", "must be closed");
