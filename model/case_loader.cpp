@@ -148,7 +148,14 @@ AirfoilTable build_airfoil(const AirfoilSpec& s) {
 }
 
 CaseSpec read_case(const std::string& path) {
-  const nlohmann::json doc = read_json_file(path);
+  return read_case_document(read_json_file(path), path);
+}
+
+CaseSpec read_case_text(const std::string& json_text, const std::string& name) {
+  return read_case_document(parse_json_text(json_text, name), name);
+}
+
+CaseSpec read_case_document(const nlohmann::json& doc, const std::string& path) {
   std::vector<std::string> errors;
   JsonReader reader(path, errors);
   CaseSpec spec;
@@ -583,6 +590,11 @@ Aircraft compile_case(const CaseSpec& spec, const CompileOptions& options) {
 
 Aircraft load_case(const std::string& path, const CompileOptions& options) {
   return compile_case(read_case(path), options);
+}
+
+Aircraft load_case_text(const std::string& json_text, const std::string& name,
+                        const CompileOptions& options) {
+  return compile_case(read_case_text(json_text, name), options);
 }
 
 Aircraft mirrored(const Aircraft& in) {

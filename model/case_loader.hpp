@@ -3,6 +3,7 @@
 // radians, derived constants, tables, quadrature). STYLE.md 3-4: strict, all errors at once.
 
 #include <array>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -92,6 +93,10 @@ struct CompileOptions {
 
 /// Reads and checks a case file into its spec. Throws InputError listing every violation.
 CaseSpec read_case(const std::string& path);
+/// The same for the text of a case file; `name` stands for the file name in the messages.
+CaseSpec read_case_text(const std::string& json_text, const std::string& name);
+/// The same for a parsed document (read_json_file / parse_json_text) named `path`.
+CaseSpec read_case_document(const nlohmann::json& doc, const std::string& path);
 
 /// Compiles a checked spec into the aircraft the model evaluates (SI, radians, tables,
 /// quadrature, wake meshes). Throws InputError if a wake outline cannot be meshed.
@@ -99,6 +104,9 @@ Aircraft compile_case(const CaseSpec& spec, const CompileOptions& options = {});
 
 /// Loads and compiles a case file: compile_case(read_case(path), options).
 Aircraft load_case(const std::string& path, const CompileOptions& options = {});
+/// compile_case(read_case_text(json_text, name), options) (the Python module's load_case_text).
+Aircraft load_case_text(const std::string& json_text, const std::string& name,
+                        const CompileOptions& options = {});
 
 /// Builds an airfoil table over the full circle: linear lift and parabolic drag up to the stall
 /// angle, flat-plate model beyond (normal force C_N, chordwise friction drag_0:

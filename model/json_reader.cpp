@@ -46,7 +46,13 @@ nlohmann::json read_json_file(const std::string& path) {
   if (!in) throw InputError({path + ": cannot read file"});
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
+  return parse_json_text(ss.str(), path);
+}
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& path) {
+  if (text.size() > kMaxInputBytes)
+    throw InputError({path + ": text is " + std::to_string(text.size()) + " bytes (at most " +
+                      std::to_string(kMaxInputBytes) + " for an input file)"});
   // Nesting depth before parsing: the parser is iterative, but printing or destroying a value
   // nested 100 000 deep recurses and exhausts the stack (a fuzz finding).
   {

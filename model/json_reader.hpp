@@ -32,6 +32,8 @@ inline constexpr int kMaxJsonDepth = 64;                     ///< nested arrays 
 /// Reads a JSON file (a regular file, at most kMaxInputBytes, nested at most kMaxJsonDepth),
 /// throwing InputError("<file>: cannot read ..." / "invalid JSON ...").
 nlohmann::json read_json_file(const std::string& path);
+/// The same checks and parse for JSON text already in memory; `path` names it in the messages.
+nlohmann::json parse_json_text(const std::string& text, const std::string& path);
 
 /// Walks one JSON object, recording which keys were read so that unknown keys can be reported.
 class JsonReader {

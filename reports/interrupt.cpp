@@ -27,6 +27,8 @@ void install_interrupt_handlers() {
 
 int interrupt_signal() noexcept { return static_cast<int>(g_signal); }
 
+void clear_interrupt() noexcept { g_signal = 0; }
+
 void throw_if_interrupted() {
   if (const int s = interrupt_signal(); s != 0) throw Interrupted(s);
 }

@@ -26,5 +26,8 @@ void install_interrupt_handlers();
 int interrupt_signal() noexcept;
 /// Throws Interrupted if a signal was received.
 void throw_if_interrupted();
+/// Forgets a signal received (for an embedding process, such as the Python module, that keeps
+/// running after an interrupted study).
+void clear_interrupt() noexcept;
 
 }  // namespace heliwake::reports

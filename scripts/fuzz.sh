@@ -11,7 +11,7 @@ seconds="${1:-60}"
 bash scripts/install-fuzz-deps.sh
 build=build/fuzz
 cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_UNITY_BUILD=ON \
-  -DHELIWAKE_BUILD_FUZZ=ON -DHELIWAKE_BUILD_TESTS=OFF -DHELIWAKE_BUILD_BENCH=OFF >/dev/null
+  -DHELIWAKE_BUILD_FUZZ=ON -DHELIWAKE_BUILD_TESTS=OFF -DHELIWAKE_BUILD_BENCH=OFF -DHELIWAKE_PYTHON=OFF >/dev/null
 cmake --build "$build" -j2 --target fuzz_case_loader fuzz_point_loader
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package heliwake needs to build, test, benchmark, draw figures and
-# check the formatting (clang-format 14).
+# check the formatting (clang-format 14), and the Python module (pybind11, numpy, pytest,
+# matplotlib, scipy for the examples' cross-checks).
 # Idempotent: does nothing (and says nothing) when everything is already installed.
 set -euo pipefail
 packages=(
@@ -8,6 +9,7 @@ packages=(
   libeigen3-dev coinor-libipopt-dev libsundials-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev googletest libbenchmark-dev
   gnuplot-nox parallel python3 clang-format-14
+  python3-dev python3-venv pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-scipy
 )
 missing=()
 for p in "${packages[@]}"; do
