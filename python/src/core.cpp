@@ -186,8 +186,8 @@ std::shared_ptr<TrimPoint> trim_from_hover(const Case& c, double speed_kt, const
   {
     py::gil_scoped_release release;
     // As run_linearize (and analyse, simulate): continuation from hover in 10 kt steps.
-    const trim::FlightCondition condition = app::flight_condition_option(
-        q.climb_deg, q.sideslip_deg, q.turn_rate_deg_s, q.altitude_m);
+    const trim::FlightCondition condition =
+        app::flight_condition_option(q.climb_deg, q.sideslip_deg, q.turn_rate_deg_s, q.altitude_m);
     p->result = app::trim_for_linearization(*c.aircraft, speed_kt, activation_from(q.activation),
                                             false, p->continuation_kt, condition);
   }
@@ -211,8 +211,8 @@ std::pair<std::string, std::string> trim_files(
   const std::string& case_path = points.front()->case_path;
   for (const auto& p : points)
     if (p->case_path != case_path)
-      throw std::invalid_argument("points: trims of different case files (" + case_path +
-                                  ", " + p->case_path + ")");
+      throw std::invalid_argument("points: trims of different case files (" + case_path + ", " +
+                                  p->case_path + ")");
   std::vector<reports::PointRecord> records;
   records.reserve(points.size());
   for (const auto& p : points)
@@ -243,8 +243,7 @@ Linearization linearize_point(const std::shared_ptr<TrimPoint>& t, const std::st
     linearize::LinearizationOptions options;
     options.derivative_breakdown = true;
     const bool automatic = method == "auto";
-    options.method =
-        automatic ? linearize::Method::region : linearize::method_from_string(method);
+    options.method = automatic ? linearize::Method::region : linearize::method_from_string(method);
     if (!amplitudes_path.empty()) options.amplitudes = linearize::load_amplitudes(amplitudes_path);
     if (automatic) options.amplitudes = analysis::auto_amplitudes(*t->aircraft, t->result);
     *lin = linearize::linearize_trim(*t->aircraft, t->result, options);
@@ -443,14 +442,14 @@ py::dict doublet(const Linearization& l, int input, double amplitude_rad, double
     d.width_s = width_s;
     d.start_s = start_s;
     r = analysis::doublet_response(*l.trim->aircraft, l.trim->result,
-                                   l.lin->without_heading_position, d, duration_s, dt_s,
-                                   nonlinear);
+                                   l.lin->without_heading_position, d, duration_s, dt_s, nonlinear);
   }
   py::dict out;
   std::vector<std::string> names;
   for (int o : r.outputs) names.emplace_back(model::kStateTable[static_cast<std::size_t>(o)].name);
   out["outputs"] = names;
-  out["t"] = Eigen::Map<const Eigen::VectorXd>(r.t.data(), static_cast<Eigen::Index>(r.t.size()));
+  out["t"] = Eigen::VectorXd(
+      Eigen::Map<const Eigen::VectorXd>(r.t.data(), static_cast<Eigen::Index>(r.t.size())));
   out["linear"] = r.linear;
   out["nonlinear"] = r.nonlinear;
   out["nonlinear_ok"] = r.nonlinear_ok;
@@ -477,14 +476,15 @@ py::dict chirp(const Linearization& l, int input, double amplitude_rad, double o
     o.dt_s = dt_s;
     o.duration_s = duration_s;
     o.nonlinear = nonlinear;
-    r = analysis::chirp_response(*l.trim->aircraft, l.trim->result,
-                                 l.lin->without_heading_position, c, o);
+    r = analysis::chirp_response(*l.trim->aircraft, l.trim->result, l.lin->without_heading_position,
+                                 c, o);
   }
   py::dict out;
   std::vector<std::string> names;
   for (const auto& info : model::kStateTable) names.emplace_back(info.name);
   out["states"] = names;
-  out["t"] = Eigen::Map<const Eigen::VectorXd>(r.t.data(), static_cast<Eigen::Index>(r.t.size()));
+  out["t"] = Eigen::VectorXd(
+      Eigen::Map<const Eigen::VectorXd>(r.t.data(), static_cast<Eigen::Index>(r.t.size())));
   out["input"] = r.input;
   out["linear"] = r.linear;
   out["nonlinear"] = r.nonlinear;
@@ -630,7 +630,6 @@ PYBIND11_MODULE(_core, m) {
     return py::make_tuple(w.a, heliwake::app::activation_name(w));
   });
   m.def("parse_speeds", &heliwake::app::parse_speeds);
-  m.def("control_index", &heliwake::app::control_from_input_name);
   m.def("load_case_text", &hp::load_case_text);
 
   py::class_<hp::TrimRequest>(m, "TrimRequest")
@@ -661,29 +660,28 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly(
           "residual_vector",
           [](const hp::TrimPoint& p) -> Eigen::VectorXd { return p.result.residuals; })
-      .def_property_readonly(
-          "state_vector", [](const hp::TrimPoint& p) -> Eigen::VectorXd { return p.result.x; })
-      .def_property_readonly(
-          "controls_vector", [](const hp::TrimPoint& p) -> Eigen::VectorXd { return p.result.u; })
+      .def_property_readonly("state_vector",
+                             [](const hp::TrimPoint& p) -> Eigen::VectorXd { return p.result.x; })
+      .def_property_readonly("controls_vector",
+                             [](const hp::TrimPoint& p) -> Eigen::VectorXd { return p.result.u; })
       .def_property_readonly("density_kg_m3",
                              [](const hp::TrimPoint& p) { return p.result.evaluation.density; })
-      .def_property_readonly(
-          "airspeed_m_s", [](const hp::TrimPoint& p) { return p.result.condition.airspeed_m_s; })
+      .def_property_readonly("airspeed_m_s",
+                             [](const hp::TrimPoint& p) { return p.result.condition.airspeed_m_s; })
       .def_property_readonly(
           "total_power_w", [](const hp::TrimPoint& p) { return p.result.evaluation.total_power_w; })
-      .def_property_readonly(
-          "environment",
-          [](const hp::TrimPoint& p) {
-            const model::Environment& e = p.result.environment;
-            py::dict d;
-            d["density_from_altitude"] = e.density_from_altitude;
-            d["density_kg_m3"] = e.density_kg_m3;
-            d["temperature_offset_k"] = e.temperature_offset_k;
-            d["wind_ned_m_s"] = Eigen::Vector3d(e.wind_E);
-            d["wind_in_body"] = e.wind_in_body;
-            d["wind_body_m_s"] = Eigen::Vector3d(e.wind_B);
-            return d;
-          })
+      .def_property_readonly("environment",
+                             [](const hp::TrimPoint& p) {
+                               const model::Environment& e = p.result.environment;
+                               py::dict d;
+                               d["density_from_altitude"] = e.density_from_altitude;
+                               d["density_kg_m3"] = e.density_kg_m3;
+                               d["temperature_offset_k"] = e.temperature_offset_k;
+                               d["wind_ned_m_s"] = Eigen::Vector3d(e.wind_E);
+                               d["wind_in_body"] = e.wind_in_body;
+                               d["wind_body_m_s"] = Eigen::Vector3d(e.wind_B);
+                               return d;
+                             })
       .def_property_readonly("activation",
                              [](const hp::TrimPoint& p) { return p.result.activation.a; })
       .def_readonly("speed_kt", &hp::TrimPoint::speed_kt)
@@ -724,10 +722,10 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("D", [](const hp::LinearModel& l) { return l.model.D; })
       .def_property_readonly("x0", [](const hp::LinearModel& l) { return l.model.x0; })
       .def_property_readonly("u0", [](const hp::LinearModel& l) { return l.model.u0; })
-      .def_property_readonly("states",
-                             [](const hp::LinearModel& l) { return hp::layout_names(l.model.states); })
-      .def_property_readonly("inputs",
-                             [](const hp::LinearModel& l) { return hp::layout_names(l.model.inputs); })
+      .def_property_readonly(
+          "states", [](const hp::LinearModel& l) { return hp::layout_names(l.model.states); })
+      .def_property_readonly(
+          "inputs", [](const hp::LinearModel& l) { return hp::layout_names(l.model.inputs); })
       .def_property_readonly(
           "outputs", [](const hp::LinearModel& l) { return hp::layout_names(l.model.outputs); })
       .def_property_readonly(
@@ -745,11 +743,14 @@ PYBIND11_MODULE(_core, m) {
           [](const hp::Linearization& l) {
             return hp::LinearModel{l.lin->without_heading_position, l.trim->aircraft};
           })
-      .def_property_readonly(
-          "full22", [](const hp::Linearization& l) { return hp::LinearModel{l.lin->full, {}}; })
-      .def_property_readonly(
-          "reduced",
-          [](const hp::Linearization& l) { return hp::LinearModel{l.lin->reduced, l.trim->aircraft}; })
+      .def_property_readonly("full22",
+                             [](const hp::Linearization& l) {
+                               return hp::LinearModel{l.lin->full, {}};
+                             })
+      .def_property_readonly("reduced",
+                             [](const hp::Linearization& l) {
+                               return hp::LinearModel{l.lin->reduced, l.trim->aircraft};
+                             })
       .def_property_readonly("trim_point", [](const hp::Linearization& l) { return l.trim; })
       .def_readonly("method", &hp::Linearization::method)
       .def_property_readonly("evaluations",
@@ -758,7 +759,8 @@ PYBIND11_MODULE(_core, m) {
                              [](const hp::Linearization& l) { return l.lin->wall_time_s; })
       .def_property_readonly("derivatives", [](const hp::Linearization& l) {
         py::list out;
-        for (const auto& d : l.lin->derivatives) out.append(py::make_tuple(d.name, d.value, d.unit));
+        for (const auto& d : l.lin->derivatives)
+          out.append(py::make_tuple(d.name, d.value, d.unit));
         return out;
       });
   m.def("linearize", &hp::linearize_point);

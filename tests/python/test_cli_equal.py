@@ -65,8 +65,9 @@ def test_linearization_is_the_clis(cli, bo105, case, tmp_path):
         jm = doc[key]
         for name in ("A", "B", "C", "D"):
             assert np.array_equal(getattr(m, name), matrix(jm[name])), (key, name)
-        assert list(m.states) == [s["name"] if isinstance(s, dict) else s
-                                  for s in jm["states"]]
+        assert list(m.states) == jm["state_names"]
+        assert list(m.state_units) == jm["state_units"]
+        assert list(m.inputs) == jm["input_names"] and list(m.outputs) == jm["output_names"]
     r = lin.reduced
     assert r.A.shape == (8, 8) and r.B.shape == (8, 4) and r.C.shape == (8, 8)
     assert list(r.states) == ["phi", "theta", "p", "q", "r", "u", "v", "w"]
@@ -79,7 +80,7 @@ def test_linearization_is_the_clis(cli, bo105, case, tmp_path):
 
 def test_eval_is_the_clis(cli, bo105, case, tmp_path):
     run_cli(cli, "trim", bo105, "--speeds", "30", "--wake", "all", "--out", str(tmp_path))
-    r = run_cli(cli, "eval", bo105, str(tmp_path / "trim.json"))
+    r = run_cli(cli, "eval", bo105, "--point", str(tmp_path / "trim.json"))
     doc = json.loads(r.stdout)
     t = heliwake.trim(case, 30, wake="all")
     got = heliwake.evaluate(case, t.state, t.controls, environment=t.environment, wake="all")

@@ -48,8 +48,8 @@ INTERRUPTED = textwrap.dedent("""
     out = sys.argv[2]
     print("started", flush=True)
     try:
-        heliwake.study(sys.argv[1], out, speeds="0:60:10", configs="off,ht,vf,all", jobs=2,
-                       bode_points=11, figures=False)
+        heliwake.study(sys.argv[1], out, speeds="0:140:5", jobs=2,
+                       figures=False)
     except KeyboardInterrupt as e:
         partial = [os.path.join(d, n) for d, _, ns in os.walk(out) for n in ns
                    if n.endswith(".partial")]
