@@ -64,6 +64,20 @@ INTERRUPTED = textwrap.dedent("""
 """)
 
 
+def children(pid):
+    """Process ids whose parent is `pid` (from /proc)."""
+    out = []
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                stat = open(f"/proc/{d}/stat").read()
+            except OSError:
+                continue
+            if int(stat.rsplit(")", 1)[1].split()[1]) == pid:
+                out.append(d)
+    return out
+
+
 def test_ctrl_c_stops_the_study(bo105, tmp_path):
     env = dict(os.environ)
     p = subprocess.Popen([sys.executable, "-c", INTERRUPTED, bo105, str(tmp_path / "s")],
@@ -74,8 +88,11 @@ def test_ctrl_c_stops_the_study(bo105, tmp_path):
     while time.time() < deadline and not os.path.isdir(tmp_path / "s" / "configs"):
         time.sleep(0.05)
     time.sleep(1.0)
+    workers = children(p.pid)
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=120)
+    # The forked workers are gone too.
+    assert workers and not [w for w in workers if os.path.exists(f"/proc/{w}")]
     assert p.returncode == 0, out + err
     assert "KeyboardInterrupt" in out and "partial 0" in out, out + err
     assert "after True" in out
