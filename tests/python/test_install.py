@@ -15,9 +15,9 @@ import pytest
 from conftest import ROOT
 
 
-def pypi_reachable(tmp):
-    r = subprocess.run([sys.executable, "-m", "pip", "download", "--no-deps", "--quiet",
-                        "--dest", str(tmp), "scikit-build-core"],
+def pypi_reachable(pip, tmp):
+    r = subprocess.run([pip, "download", "--no-deps", "--quiet", "--dest", str(tmp),
+                        "scikit-build-core"],
                        capture_output=True, text=True, timeout=120)
     return r.returncode == 0, (r.stderr.strip().splitlines() or ["no output"])[-1]
 
@@ -28,10 +28,13 @@ def test_pip_install_in_a_venv(tmp_path):
     except ImportError:
         pytest.skip("python3-venv is not installed")
     venv_dir = tmp_path / "venv"
-    subprocess.run([sys.executable, "-m", "venv", str(venv_dir)], check=True)
+    r = subprocess.run([sys.executable, "-m", "venv", str(venv_dir)], capture_output=True,
+                       text=True)
+    if r.returncode != 0:
+        pytest.fail(f"python3 -m venv failed (python3-venv installed?): {r.stderr.strip()}")
     pip = str(venv_dir / "bin" / "pip")
     try:
-        ok, why = pypi_reachable(tmp_path / "dl")
+        ok, why = pypi_reachable(pip, tmp_path / "dl")
     except (OSError, subprocess.TimeoutExpired) as e:
         ok, why = False, str(e)
     if not ok:
