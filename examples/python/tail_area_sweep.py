@@ -52,6 +52,7 @@ def main(argv=None):
             continue
         lin = heliwake.linearize(t)
         d = {name: value for name, value, _ in lin.derivatives}
+        mw_unit = {name: unit for name, _, unit in lin.derivatives}["M_w"]
         areas.append(area0 * f)
         mw.append(d["M_w"])
         models.append(lin.reduced)
@@ -74,20 +75,25 @@ def main(argv=None):
                 branches.setdefault((m["branch"], m["branch_label"]), []).append(
                     (areas[step], m["real"], m["imag"]))
     rows = []
+    far = []  # fast real roots (pitch subsidence) left of the window: named in the title
     for (b, label), pts in sorted(branches.items()):
         pts = np.array(pts)
-        ax1.plot(pts[:, 1], pts[:, 2], "o-", label=f"{label} (branch {b})")
-        ax1.annotate("small tail", pts[0, 1:], fontsize=7)
         for area, re, im in pts:
             rows.append(f"{area!r},{label},{re!r},{im!r}")
+        if pts[:, 1].min() < -2.0:
+            far.append(f"{label} {pts[0, 1]:.3f} to {pts[-1, 1]:.3f} 1/s")
+            continue
+        ax1.plot(pts[:, 1], pts[:, 2], "o-", label=f"{label} (branch {b})")
+        ax1.annotate("small tail", pts[0, 1:], fontsize=7)
     ax1.axvline(0.0, color="k", lw=0.5)
     ax1.set_xlabel("real (1/s)")
     ax1.set_ylabel("imag (rad/s)")
-    ax1.set_title(f"{base.name}: pitch-axis modes, {a.speed:g} kt")
+    ax1.set_title(f"{base.name}: pitch-axis modes, {a.speed:g} kt"
+                  + ("\n(off the plot: " + "; ".join(far) + ")" if far else ""), fontsize=9)
     ax1.legend(fontsize=7)
     ax2.plot(areas, mw, "s-")
     ax2.set_xlabel("horizontal-tail area (m^2)")
-    ax2.set_ylabel("M_w (rad/(m s))")
+    ax2.set_ylabel(f"M_w ({mw_unit})")
     ax2.set_title("pitch-heave derivative M_w")
     fig.tight_layout()
     os.makedirs(a.out, exist_ok=True)

@@ -25,9 +25,15 @@ def test_tail_area_sweep(tmp_path):
     png = tmp_path / "tail_area_sweep.png"
     assert png.stat().st_size > 1000 and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     csv = (tmp_path / "tail_area_sweep.csv").read_text()
-    assert "area_m2,M_w" in csv
-    # A larger tail gives a more negative... M_w: printed range, checked in the example's table.
     assert "3 tail areas" in out
+    table = csv.split("area_m2,M_w\n")[1].split()
+    area, mw = zip(*[(float(x), float(y)) for x, y in (r.split(",") for r in table)])
+    # Independent expectation: the tail's share of M_w is its quasi-steady lift slope times its
+    # area times its arm (nose-down pitching moment for a positive w), so M_w falls linearly with
+    # the area; the trim moves a little with the area, hence 2 % on the second difference.
+    d1, d2 = mw[1] - mw[0], mw[2] - mw[1]
+    assert d1 < 0 and d2 < 0
+    assert abs(d2 - d1) < 0.02 * abs(d1)
 
 
 def test_control_interop():
