@@ -653,4 +653,44 @@ TEST_F(CaseLoader, WhatListsEveryMessageOnItsOwnLine) {
   }
 }
 
+// load_case_text (the Python module's load_case_text): the same compiled aircraft as load_case of
+// a file with that text (its evaluation bitwise), and the same messages naming the given name.
+TEST_F(CaseLoader, TextGivesTheFilesAircraftAndNamesItsName) {
+  std::ifstream in(kSourceDir + "/cases/bo105.json", std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  const Aircraft from_file = load_case(kSourceDir + "/cases/bo105.json");
+  const Aircraft from_text = heliwake::model::load_case_text(text.str(), "bo105 text");
+  EXPECT_EQ(from_text.source_file, "bo105 text");
+  EXPECT_EQ(from_text.name, from_file.name);
+  heliwake::model::State x = heliwake::model::State::Zero();
+  x[heliwake::model::sx::u] = 30.0;
+  x[heliwake::model::sx::lambda0] = 0.03;
+  heliwake::model::Controls u;
+  u << 8.0 * kDeg, 2.0 * kDeg, -1.0 * kDeg, 5.0 * kDeg;
+  const heliwake::model::Environment env;
+  const auto wake_on = heliwake::model::WakeActivation::all();
+  const auto ev_file = heliwake::model::evaluate(from_file, x, u, env, wake_on);
+  const auto ev_text = heliwake::model::evaluate(from_text, x, u, env, wake_on);
+  for (int i = 0; i < heliwake::model::kStateCount; ++i)
+    EXPECT_EQ(ev_text.x_dot[i], ev_file.x_dot[i]);
+
+  base_["mass"]["mass_kg"] = 0;
+  const std::string bad = base_.dump(2);
+  Messages from_bad_text;
+  try {
+    (void)heliwake::model::load_case_text(bad, "my case");
+  } catch (const InputError& e) {
+    from_bad_text = e.messages();
+  }
+  EXPECT_EQ(from_bad_text, Messages{"my case: mass.mass_kg = 0: must be > 0"});
+  EXPECT_EQ(errors_of(write_text(bad)), Messages{file_ + ": mass.mass_kg = 0: must be > 0"});
+  try {
+    (void)heliwake::model::load_case_text("{\"name\": ", "cut");
+    FAIL() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("cut: invalid JSON", 0), 0u) << e.what();
+  }
+}
+
 }  // namespace

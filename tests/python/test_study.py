@@ -55,9 +55,11 @@ INTERRUPTED = textwrap.dedent("""
                    if n.endswith(".partial")]
         print("KeyboardInterrupt", e, "partial", len(partial), flush=True)
         # The interpreter is usable afterwards, and a second study is not stopped by the old
-        # signal: a one-speed trim runs.
-        t = heliwake.trim(sys.argv[1], 0.0)
-        print("after", t.converged, flush=True)
+        # signal (reports::clear_interrupt): a one-speed, one-configuration study completes.
+        r = heliwake.study(sys.argv[1], out + "_again", speeds=[0], configs=["off"],
+                           bode_points=2, figures=False)
+        print("after", r["exit_code"] == 0 and os.path.exists(out + "_again/study.json"),
+              flush=True)
         sys.exit(0)
     print("finished without interruption", flush=True)
     sys.exit(3)
