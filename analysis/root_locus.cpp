@@ -42,10 +42,10 @@ model::WakeActivation scaled_activation(const model::WakeActivation& activation,
   return out;
 }
 
-OperatingPoint make_operating_point(const model::Aircraft& aircraft, const trim::TrimResult& trim,
-                                    const linearize::LinearizationOptions& linearization,
-                                    const ModalScaling& scaling) {
-  OperatingPoint point;
+LinearizedPoint make_linearized_point(const model::Aircraft& aircraft, const trim::TrimResult& trim,
+                                      const linearize::LinearizationOptions& linearization,
+                                      const ModalScaling& scaling) {
+  LinearizedPoint point;
   point.trim = trim;
   point.linearization = linearize::linearize_trim(aircraft, trim, linearization);
   point.modes = helicopter_modes(point.linearization.reduced, aircraft, scaling);
@@ -69,7 +69,7 @@ RootLocus root_locus(const model::Aircraft& aircraft, const trim::TrimResult& wa
   out.airspeed_m_s = wake_off_trim.condition.airspeed_m_s;
   out.configurations = options.configurations;
   out.wake_off =
-      make_operating_point(aircraft, wake_off_trim, options.linearization, options.scaling);
+      make_linearized_point(aircraft, wake_off_trim, options.linearization, options.scaling);
   trim::Trimmer trimmer(aircraft, options.trim);
   const trim::FlightCondition& condition = wake_off_trim.condition;
 
@@ -116,14 +116,14 @@ RootLocus root_locus(const model::Aircraft& aircraft, const trim::TrimResult& wa
     const trim::TrimResult direct = trimmer.solve(condition, config.activation, &wake_off_trim);
     if (direct.converged) {
       out.wake_on.push_back(
-          make_operating_point(aircraft, direct, options.linearization, options.scaling));
+          make_linearized_point(aircraft, direct, options.linearization, options.scaling));
       out.wake_on_source.emplace_back("direct");
     } else if (locus.complete) {
-      out.wake_on.push_back(
-          make_operating_point(aircraft, locus.final_trim, options.linearization, options.scaling));
+      out.wake_on.push_back(make_linearized_point(aircraft, locus.final_trim, options.linearization,
+                                                  options.scaling));
       out.wake_on_source.emplace_back("locus");
     } else {
-      OperatingPoint failed;
+      LinearizedPoint failed;
       failed.trim = direct;
       out.wake_on.push_back(std::move(failed));
       out.wake_on_source.emplace_back("failed");

@@ -44,17 +44,18 @@ WakeConfiguration wake_configuration(const std::string& name);
 /// `activation` with every entry multiplied by `a` (a in [0, 1]).
 model::WakeActivation scaled_activation(const model::WakeActivation& activation, double a);
 
-/// A trim with its linearization and the modes of its condensed model.
-struct OperatingPoint {
+/// A trim with its linearization and the modes of its condensed model (the trim's operating
+/// point, trim.operating_point(), is what was linearized).
+struct LinearizedPoint {
   trim::TrimResult trim;
   linearize::HelicopterLinearization linearization;
   ModalAnalysis modes;  ///< helicopter_modes(linearization.reduced)
 };
 
 /// Linearizes `trim` and analyses the modes of the condensed model.
-OperatingPoint make_operating_point(const model::Aircraft& aircraft, const trim::TrimResult& trim,
-                                    const linearize::LinearizationOptions& linearization = {},
-                                    const ModalScaling& scaling = {});
+LinearizedPoint make_linearized_point(const model::Aircraft& aircraft, const trim::TrimResult& trim,
+                                      const linearize::LinearizationOptions& linearization = {},
+                                      const ModalScaling& scaling = {});
 
 /// One activation step of a continuous locus.
 struct LocusStep {
@@ -92,12 +93,12 @@ struct RootLocusOptions {
 
 struct RootLocus {
   double airspeed_m_s = 0.0;
-  OperatingPoint wake_off;  ///< 'x'
+  LinearizedPoint wake_off;  ///< 'x'
   std::vector<WakeConfiguration> configurations;
   /// 'o', per configuration.  Direct trim from the wake-off trim; if that fails and the locus
   /// converged, the locus end point (wake_on_source "locus"); otherwise the failed direct trim
   /// (wake_on[i].trim.converged == false, modes empty; source "failed").
-  std::vector<OperatingPoint> wake_on;
+  std::vector<LinearizedPoint> wake_on;
   std::vector<std::string> wake_on_source;  ///< "direct", "locus" or "failed"
   std::vector<ActivationLocus> loci;        ///< per configuration; empty if activation_steps == 0
   double wall_time_s = 0.0;

@@ -203,11 +203,11 @@ SensitivityAnalysis activation_sensitivity(const model::Aircraft& aircraft,
                                            const SensitivityOptions& options) {
   check_inputs(off_trim, options);
   return activation_sensitivity(
-      aircraft, make_operating_point(aircraft, off_trim, options.linearization, options.scaling),
+      aircraft, make_linearized_point(aircraft, off_trim, options.linearization, options.scaling),
       configs, options);
 }
 
-SensitivityAnalysis activation_sensitivity(const model::Aircraft& aircraft, OperatingPoint base,
+SensitivityAnalysis activation_sensitivity(const model::Aircraft& aircraft, LinearizedPoint base,
                                            const std::vector<WakeConfiguration>& configs,
                                            const SensitivityOptions& options) {
   check_inputs(base.trim, options);
@@ -216,7 +216,7 @@ SensitivityAnalysis activation_sensitivity(const model::Aircraft& aircraft, Oper
     throw std::invalid_argument(
         "activation_sensitivity: the base point was linearized with other options than "
         "options.linearization (base vs options: " +
-        diff + "); linearize it with the same options (make_operating_point)");
+        diff + "); linearize it with the same options (make_linearized_point)");
   const double h = options.step;
   SensitivityAnalysis out;
   out.base = std::move(base);
@@ -227,10 +227,10 @@ SensitivityAnalysis activation_sensitivity(const model::Aircraft& aircraft, Oper
     ConfigurationSensitivity cs;
     cs.configuration = c;
     auto linearized_at = [&](double a) {
-      trim::TrimResult t = off_trim;  // same state, controls and environment
-      t.activation = scaled_activation(c.activation, a);
+      model::OperatingPoint point = off_trim.operating_point();  // not a trim at this activation
+      point.activation = scaled_activation(c.activation, a);
       linearize::HelicopterLinearization lin =
-          linearize::linearize_trim(aircraft, t, options.linearization);
+          linearize::linearize_point(aircraft, point, options.linearization);
       cs.evaluations += lin.evaluations;
       return std::move(lin.without_heading_position.A);
     };

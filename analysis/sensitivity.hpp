@@ -90,7 +90,7 @@ struct SensitivityOptions {
 };
 
 struct SensitivityAnalysis {
-  OperatingPoint base;  ///< the wake-off trim, its linearization and its 8-state modes
+  LinearizedPoint base;  ///< the wake-off trim, its linearization and its 8-state modes
   std::vector<ConfigurationSensitivity> configurations;
   long evaluations = 0;  ///< model evaluations of all the linearizations
 };
@@ -110,7 +110,7 @@ SensitivityAnalysis activation_sensitivity(const model::Aircraft& aircraft,
 /// configuration. Throws std::invalid_argument, besides the above, if base.linearization was not
 /// made with options.linearization (method, ladder nodes or central step fraction, amplitudes):
 /// the difference A18(h) - A18(0) would then hold the difference of two fits, divided by h.
-SensitivityAnalysis activation_sensitivity(const model::Aircraft& aircraft, OperatingPoint base,
+SensitivityAnalysis activation_sensitivity(const model::Aircraft& aircraft, LinearizedPoint base,
                                            const std::vector<WakeConfiguration>& configs,
                                            const SensitivityOptions& options = {});
 

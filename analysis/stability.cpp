@@ -150,7 +150,7 @@ double response_energy(const linearize::LinearModel& full_model, int input,
   return trapezoid_energy(sim.y.col(0), options.dt_s);
 }
 
-StabilityCell stability_cell(const OperatingPoint& off, const OperatingPoint& on,
+StabilityCell stability_cell(const LinearizedPoint& off, const LinearizedPoint& on,
                              const std::string& configuration, const ActivationLocus* locus,
                              const StabilityOptions& options) {
   StabilityCell cell;

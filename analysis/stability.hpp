@@ -134,7 +134,7 @@ double response_energy(const linearize::LinearModel& full_model, int input,
 
 /// One cell (see the file comment).  `locus`, if given, must be the locus of `on`'s
 /// configuration about `off`; it is used for the mode matching when it is complete.
-StabilityCell stability_cell(const OperatingPoint& off, const OperatingPoint& on,
+StabilityCell stability_cell(const LinearizedPoint& off, const LinearizedPoint& on,
                              const std::string& configuration, const ActivationLocus* locus,
                              const StabilityOptions& options = {});
 

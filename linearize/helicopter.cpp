@@ -227,14 +227,14 @@ nlohmann::ordered_json amplitudes_to_json(const Amplitudes& a) {
   return j;
 }
 
-model::Environment frozen_environment(const trim::TrimResult& trim) {
-  model::Environment env = trim.environment;
+model::Environment frozen_environment(const model::OperatingPoint& point) {
+  model::Environment env = point.environment;
   env.density_from_altitude = false;
-  env.density_kg_m3 = trim.evaluation.density;
-  if (!trim.environment.wind_in_body) {
+  env.density_kg_m3 = model::air_density(point);
+  if (!point.environment.wind_in_body) {
     env.wind_in_body = true;
-    env.wind_B = model::earth_to_body(trim.x[sx::phi], trim.x[sx::theta], trim.x[sx::psi]) *
-                 trim.environment.wind_E;
+    env.wind_B = model::earth_to_body(point.x[sx::phi], point.x[sx::theta], point.x[sx::psi]) *
+                 point.environment.wind_E;
   }
   return env;
 }
@@ -243,7 +243,7 @@ namespace {
 
 // The wake transport delay terms (WakeDelayTerms): a second perturbation of the model with the
 // inflow each active target sees as extra inputs, held at trim while the states move.
-WakeDelayTerms wake_delay_terms(const model::Aircraft& aircraft, const trim::TrimResult& trim,
+WakeDelayTerms wake_delay_terms(const model::Aircraft& aircraft, const model::OperatingPoint& point,
                                 const model::Environment& env, const PerturbOptions& po,
                                 const LinearModel& full, const Layout& kept) {
   WakeDelayTerms d;
@@ -251,13 +251,13 @@ WakeDelayTerms wake_delay_terms(const model::Aircraft& aircraft, const trim::Tri
   std::vector<int> active;
   for (int t = 0; t < model::kWakeTargetCount; ++t) {
     const auto ts = static_cast<std::size_t>(t);
-    if (trim.activation.a[ts] > 0.0 &&
+    if (point.activation.a[ts] > 0.0 &&
         aircraft.wake_affected[static_cast<std::size_t>(model::kWakeTargetComponent[ts])])
       active.push_back(t);
   }
   if (active.empty()) return d;
-  const double lambda0 = trim.x[sx::lambda0];
-  const model::WakeActivation base = trim.activation;
+  const double lambda0 = point.x[sx::lambda0];
+  const model::WakeActivation base = point.activation;
   const int nc = model::kControlCount;
   model::EvaluationScratch scratch;
   const Dynamics f = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& v,
@@ -276,12 +276,12 @@ WakeDelayTerms wake_delay_terms(const model::Aircraft& aircraft, const trim::Tri
   pd.input_amplitudes.conservativeResize(nc + m);
   pd.input_amplitudes.tail(m).setConstant(po.state_amplitudes[sx::lambda0]);
   Eigen::VectorXd v0(nc + m);
-  v0.head(nc) = trim.u;
+  v0.head(nc) = point.u;
   v0.tail(m).setConstant(lambda0);
-  const PerturbResult pr = perturb(f, Eigen::VectorXd(trim.x), v0, pd);
+  const PerturbResult pr = perturb(f, Eigen::VectorXd(point.x), v0, pd);
   d.evaluations = pr.evaluations;
 
-  const auto tau = model::wake_transport_delays(aircraft, trim.x, env);
+  const auto tau = model::wake_transport_delays(aircraft, point.x, env);
   d.lambda0_index = kept.state_position(sx::lambda0, "linearize");
   d.columns.resize(static_cast<Eigen::Index>(kept.size()), m);
   Eigen::VectorXd held_plus_wake = pr.A.col(sx::lambda0);
@@ -323,14 +323,14 @@ int fast_group(Kind kind) {
 // condensation's own residualisation `q` (slow rows and columns in the order of q.slow;
 // `paper[j]` is the position in q.slow of the j-th state of the paper order).
 DerivativeBreakdown derivative_breakdown(const model::Aircraft& aircraft,
-                                         const trim::TrimResult& trim,
+                                         const model::OperatingPoint& point,
                                          const model::Environment& env, const PerturbOptions& po,
                                          const Layout& mid_states, const Residualisation& q,
                                          const std::vector<int>& paper, const LinearModel& reduced,
                                          const std::vector<Derivative>& derivatives) {
   constexpr int n_parts_load = model::kAccelerationPartCount;
   constexpr auto n_body = static_cast<Eigen::Index>(model::kFlightMechanicsStates.size());
-  const model::WakeActivation& activation = trim.activation;
+  const model::WakeActivation& activation = point.activation;
   model::EvaluationScratch scratch;
   // Outputs: per load part, its share of the 8 body rows (paper order).
   const Dynamics g = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& y) {
@@ -346,8 +346,8 @@ DerivativeBreakdown derivative_breakdown(const model::Aircraft& aircraft,
                                     model::kFlightMechanicsStates.end());
   std::vector<int> input_cols;
   for (int k = 0; k < model::kControlCount; ++k) input_cols.push_back(k);
-  const OutputJacobian oj = perturb_outputs(g, n_parts_load * n_body, Eigen::VectorXd(trim.x),
-                                            Eigen::VectorXd(trim.u), po, state_cols, input_cols);
+  const OutputJacobian oj = perturb_outputs(g, n_parts_load * n_body, Eigen::VectorXd(point.x),
+                                            Eigen::VectorXd(point.u), po, state_cols, input_cols);
 
   DerivativeBreakdown b;
   b.parts = breakdown_part_names();
@@ -403,13 +403,13 @@ DerivativeBreakdown derivative_breakdown(const model::Aircraft& aircraft,
 
 }  // namespace
 
-HelicopterLinearization linearize_trim(const model::Aircraft& aircraft,
-                                       const trim::TrimResult& trim,
-                                       const LinearizationOptions& options) {
+HelicopterLinearization linearize_point(const model::Aircraft& aircraft,
+                                        const model::OperatingPoint& point,
+                                        const LinearizationOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (options.method == Method::central &&
       !(options.central_step_fraction > 0.0 && options.central_step_fraction <= 1.0)) {
-    throw std::invalid_argument("linearize_trim: central_step_fraction = " +
+    throw std::invalid_argument("linearize_point: central_step_fraction = " +
                                 model::format_value(options.central_step_fraction) +
                                 ": must be in (0, 1]");
   }
@@ -422,8 +422,8 @@ HelicopterLinearization linearize_trim(const model::Aircraft& aircraft,
         is_state ? model::kStateTable[static_cast<std::size_t>(i)]
                  : model::kControlTable[static_cast<std::size_t>(i - model::kStateCount)];
     if (!(std::isfinite(a) && a > 0.0))
-      throw std::invalid_argument("linearize_trim: amplitude of " + std::string(info.name) + " = " +
-                                  model::format_value(a) + " " + std::string(info.unit) +
+      throw std::invalid_argument("linearize_point: amplitude of " + std::string(info.name) +
+                                  " = " + model::format_value(a) + " " + std::string(info.unit) +
                                   ": must be finite and > 0");
   }
 
@@ -432,11 +432,11 @@ HelicopterLinearization linearize_trim(const model::Aircraft& aircraft,
   out.method = options.method;
   out.central_step_fraction =
       options.method == Method::central ? options.central_step_fraction : 0.0;
-  out.environment = frozen_environment(trim);
+  out.environment = frozen_environment(point);
 
   // 1. Full model: f(x, u) = evaluate(...).x_dot in the frozen environment.
   const model::Environment& env = out.environment;
-  const model::WakeActivation& activation = trim.activation;
+  const model::WakeActivation& activation = point.activation;
   model::EvaluationScratch scratch;
   const Dynamics f = [&aircraft, &env, &activation, &scratch](const Eigen::VectorXd& x,
                                                               const Eigen::VectorXd& u,
@@ -451,7 +451,7 @@ HelicopterLinearization linearize_trim(const model::Aircraft& aircraft,
   const double scale = options.method == Method::central ? options.central_step_fraction : 1.0;
   po.state_amplitudes = scale * Eigen::VectorXd(amp.state);
   po.input_amplitudes = scale * Eigen::VectorXd(amp.controls);
-  const PerturbResult pr = perturb(f, Eigen::VectorXd(trim.x), Eigen::VectorXd(trim.u), po);
+  const PerturbResult pr = perturb(f, Eigen::VectorXd(point.x), Eigen::VectorXd(point.u), po);
   out.nodes = pr.nodes;
   out.evaluations = pr.evaluations;
   out.f0 = pr.f0;
@@ -536,9 +536,9 @@ HelicopterLinearization linearize_trim(const model::Aircraft& aircraft,
     rep.peak_mismatch_input = body.inputs[static_cast<std::size_t>(rep.peak_mismatch.input)].name;
   }
 
-  out.wake_delay = wake_delay_terms(aircraft, trim, env, po, out.full, mid.states);
+  out.wake_delay = wake_delay_terms(aircraft, point, env, po, out.full, mid.states);
   if (options.derivative_breakdown)
-    out.breakdown = derivative_breakdown(aircraft, trim, env, po, mid.states, cr.residualisation,
+    out.breakdown = derivative_breakdown(aircraft, point, env, po, mid.states, cr.residualisation,
                                          reduced_order, out.reduced, out.derivatives);
 
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

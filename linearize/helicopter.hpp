@@ -5,7 +5,7 @@
 // with the trim's wake activation and a FROZEN environment: density fixed at the trim density and
 // the wind fixed in body axes at its trim value, wind_B = R_BE(phi0, theta0, psi0) wind_E.  Then
 // heading psi and position x, y, z cannot feed back into the other equations (their A columns are
-// exactly zero; linearize_trim measures and reports it).
+// exactly zero; linearize_point measures and reports it).
 //
 // Pipeline (all deterministic, inputs untouched):
 //   1. full model: A (22 x 22), B (22 x 4), C = I, D = 0, names and units from model::kStateTable,
@@ -31,6 +31,7 @@
 #include "linearize/linear_model.hpp"
 #include "linearize/perturb.hpp"
 #include "model/evaluate.hpp"
+#include "model/operating_point.hpp"
 #include "model/state.hpp"
 #include "trim/trim.hpp"
 
@@ -216,17 +217,27 @@ struct HelicopterLinearization {
   DerivativeBreakdown breakdown;  ///< empty unless LinearizationOptions::derivative_breakdown
 };
 
-/// The environment of the perturbation: trim.environment with density frozen at
-/// trim.evaluation.density and the wind frozen in body axes at R_BE(phi, theta, psi) wind_E (a
-/// trim environment whose wind is already given in body axes keeps it).
-model::Environment frozen_environment(const trim::TrimResult& trim);
+/// The environment of the perturbation: point.environment with density frozen at the density
+/// the model uses at the point (model::air_density, = Evaluation::density) and the wind frozen in
+/// body axes at R_BE(phi, theta, psi) wind_E (an environment whose wind is already given in body
+/// axes keeps it).
+model::Environment frozen_environment(const model::OperatingPoint& point);
 
-/// Linearizes `aircraft` about `trim` (see the header comment).  `trim` need not be converged
-/// (a sweep may linearize a failed point), but its x, u, environment and evaluation must belong
-/// together.  Throws std::invalid_argument for invalid options or amplitudes (message names the
-/// variable), std::runtime_error if the model returns non-finite values or A_ff is singular.
-HelicopterLinearization linearize_trim(const model::Aircraft& aircraft,
-                                       const trim::TrimResult& trim,
-                                       const LinearizationOptions& options = {});
+/// Linearizes `aircraft` about `point` (see the header comment): its state, controls and wake
+/// activation, in its environment frozen (frozen_environment).  The point need not be a
+/// converged trim (a sweep may linearize a failed point; a sensitivity linearizes a trim at
+/// another activation).  Throws std::invalid_argument for invalid options or amplitudes (message
+/// names the variable), std::runtime_error if the model returns non-finite values or A_ff is
+/// singular.
+HelicopterLinearization linearize_point(const model::Aircraft& aircraft,
+                                        const model::OperatingPoint& point,
+                                        const LinearizationOptions& options = {});
+
+/// Linearizes about a trim: linearize_point(aircraft, trim.operating_point(), options).
+inline HelicopterLinearization linearize_trim(const model::Aircraft& aircraft,
+                                              const trim::TrimResult& trim,
+                                              const LinearizationOptions& options = {}) {
+  return linearize_point(aircraft, trim.operating_point(), options);
+}
 
 }  // namespace heliwake::linearize

@@ -18,6 +18,11 @@ double isa_density(double altitude_m, double temperature_offset_k) noexcept {
   return p / (R * (T_std + temperature_offset_k));
 }
 
+double air_density(const Environment& env, const State& x) noexcept {
+  return env.density_from_altitude ? isa_density(-x[sx::z], env.temperature_offset_k)
+                                   : env.density_kg_m3;
+}
+
 Mat3 earth_to_body(double phi, double theta, double psi) noexcept {
   const double cf = std::cos(phi), sf = std::sin(phi);
   const double ct = std::cos(theta), st = std::sin(theta);
@@ -200,8 +205,7 @@ Evaluation evaluate_impl(const Aircraft& ac, const State& x, const Controls& u,
   const Vec3 v_B(x[sx::u], x[sx::v], x[sx::w]);
   const Mat3 R_BE = earth_to_body(phi, theta, psi);
 
-  const double rho = env.density_from_altitude ? isa_density(-x[sx::z], env.temperature_offset_k)
-                                               : env.density_kg_m3;
+  const double rho = air_density(env, x);
   ev.density = rho;
   const Vec3 wind_B = env.wind_in_body ? env.wind_B : Vec3(R_BE * env.wind_E);
   const Vec3 v_air_B = v_B - wind_B;  // velocity of the cg through the air

@@ -169,6 +169,11 @@ std::array<double, kWakeTargetCount> wake_transport_delays(const Aircraft& aircr
 /// ISA density (kg/m^3) at geometric altitude h (m), troposphere, with a temperature offset.
 double isa_density(double altitude_m, double temperature_offset_k = 0.0) noexcept;
 
+/// The density evaluate() uses at state x in `env` (Evaluation::density, kg/m^3): ISA at the
+/// altitude -z plus the temperature offset when env.density_from_altitude, else
+/// env.density_kg_m3.
+double air_density(const Environment& env, const State& x) noexcept;
+
 /// Rotation earth (NED) -> body for Euler angles (Z-Y-X: psi, theta, phi).
 Mat3 earth_to_body(double phi, double theta, double psi) noexcept;
 

@@ -1,5 +1,5 @@
 #pragma once
-// Point files: one operating point (state, controls, environment, wake activation) for
+// Point files: one model::OperatingPoint (state, controls, environment, wake activation) for
 // `heliwake eval` and `heliwake wake`. Three formats, told apart by their structure
 // (docs/formats.md §5):
 //  - a point file (cases/points/*.json): field names carry their unit: angles `_deg` or `_rad`,
@@ -15,15 +15,9 @@
 #include <string>
 
 #include "model/evaluate.hpp"
+#include "model/operating_point.hpp"
 
 namespace heliwake::model {
-
-struct OperatingPoint {
-  State x = State::Zero();
-  Controls u = Controls::Zero();
-  Environment environment;
-  WakeActivation activation;
-};
 
 /// Which point of a file holding several (trim.json): by its index, or by its speed (and, when
 /// several points share it, its sideslip). Single-point files take no selector.

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "model/evaluate.hpp"
+#include "model/operating_point.hpp"
 #include "trim/square_solver.hpp"
 
 namespace heliwake::trim {
@@ -54,6 +55,11 @@ struct TrimResult {
   model::WakeActivation activation;
   FlightCondition condition;
   model::Evaluation evaluation;  ///< the model at the trim point
+
+  /// The trimmed point: x, u, environment and activation, exactly (what the linearizer takes).
+  [[nodiscard]] model::OperatingPoint operating_point() const {
+    return {x, u, environment, activation};
+  }
 };
 
 /// Reusable trim solver for one aircraft (one IpoptApplication).

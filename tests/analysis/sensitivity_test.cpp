@@ -66,9 +66,9 @@ const analysis::ConfigurationSensitivity& config(const analysis::SensitivityAnal
 }
 
 Eigen::MatrixXd full_A_at(const std::string& name, double a) {
-  trim::TrimResult t = off_trim_40kt();
-  t.activation = analysis::scaled_activation(analysis::wake_configuration(name).activation, a);
-  return linearize::linearize_trim(bo105(), t).without_heading_position.A;
+  model::OperatingPoint p = off_trim_40kt().operating_point();
+  p.activation = analysis::scaled_activation(analysis::wake_configuration(name).activation, a);
+  return linearize::linearize_point(bo105(), p).without_heading_position.A;
 }
 
 TEST(Sensitivity, ModelIsAffineInTheActivationExceptForTheTailRotorInflow) {
@@ -167,10 +167,10 @@ TEST(Sensitivity, EigenvalueDerivativesMatchTheRelinearizedFrozenTrimLocus) {
   // derivative plus 1e-7 1/s.
   const auto& s = sensitivity_40kt();
   for (const std::string name : {"ht", "tr", "all"}) {
-    trim::TrimResult t = off_trim_40kt();
+    model::OperatingPoint p = off_trim_40kt().operating_point();
     auto eig_at = [&](double a) {
-      t.activation = analysis::scaled_activation(analysis::wake_configuration(name).activation, a);
-      return eigenvalues(linearize::linearize_trim(bo105(), t).reduced.A);
+      p.activation = analysis::scaled_activation(analysis::wake_configuration(name).activation, a);
+      return eigenvalues(linearize::linearize_point(bo105(), p).reduced.A);
     };
     const Eigen::VectorXcd e1 = eig_at(0.01), e2 = eig_at(0.02);
     const auto& c = config(s, name);
@@ -232,7 +232,7 @@ TEST(Sensitivity, RefusesAnUnconvergedTrim) {
   EXPECT_THROW((void)analysis::activation_sensitivity(bo105(), failed,
                                                       analysis::paper_wake_configurations()),
                std::invalid_argument);
-  analysis::OperatingPoint base = sensitivity_40kt().base;
+  analysis::LinearizedPoint base = sensitivity_40kt().base;
   base.trim.converged = false;
   try {
     (void)analysis::activation_sensitivity(bo105(), base, {analysis::wake_configuration("ht")});
@@ -247,8 +247,8 @@ TEST(Sensitivity, RefusesABasePointLinearizedWithOtherOptions) {
   // difference by 1/h (x75 in a review): the overload taking a point checks the options.
   analysis::SensitivityOptions central;
   central.linearization.method = linearize::Method::central;
-  const analysis::OperatingPoint base_central =
-      analysis::make_operating_point(bo105(), off_trim_40kt(), central.linearization);
+  const analysis::LinearizedPoint base_central =
+      analysis::make_linearized_point(bo105(), off_trim_40kt(), central.linearization);
   const std::vector<analysis::WakeConfiguration> ht = {analysis::wake_configuration("ht")};
   try {
     (void)analysis::activation_sensitivity(bo105(), base_central, ht);  // default options: region

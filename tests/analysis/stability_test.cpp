@@ -193,7 +193,7 @@ TEST(StabilityTable, DeterministicAcrossRuns) {
 
 TEST(StabilityCell, IdenticalPointsShowNoChange) {
   // Wake off against itself: zero shift, energy ratios exactly 1, no load change, no sign.
-  const analysis::OperatingPoint& off = table().loci[2].wake_off;
+  const analysis::LinearizedPoint& off = table().loci[2].wake_off;
   const analysis::StabilityCell cell = analysis::stability_cell(off, off, "off", nullptr);
   ASSERT_TRUE(cell.valid);
   EXPECT_EQ(cell.eigenvalue.matched_by, "mac");
@@ -207,7 +207,7 @@ TEST(StabilityCell, IdenticalPointsShowNoChange) {
     EXPECT_EQ(l.delta_moment_B.norm(), 0.0);
   }
   // A failed wake-on trim gives an invalid cell with the reason, not an exception.
-  analysis::OperatingPoint failed = off;
+  analysis::LinearizedPoint failed = off;
   failed.trim.converged = false;
   failed.trim.status = "max_iterations";
   const analysis::StabilityCell bad = analysis::stability_cell(off, failed, "ht", nullptr);

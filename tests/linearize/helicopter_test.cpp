@@ -217,7 +217,7 @@ TEST_F(Bo105, FrozenEnvironmentReproducesTheTrimEvaluation) {
   c.altitude_m = 500.0;
   const trim::TrimResult t = trimmer.solve(c, model::WakeActivation::off());
   ASSERT_TRUE(t.converged) << t.message;
-  const model::Environment env = hl::frozen_environment(t);
+  const model::Environment env = hl::frozen_environment(t.operating_point());
   EXPECT_FALSE(env.density_from_altitude);
   EXPECT_TRUE(env.wind_in_body);
   EXPECT_EQ(env.density_kg_m3, t.evaluation.density);
@@ -317,7 +317,7 @@ struct QuasiStatic {
 };
 QuasiStatic quasi_static_jacobian(const model::Aircraft& ac, const trim::TrimResult& t,
                                   const hl::HelicopterLinearization& lin, double step_fraction) {
-  const model::Environment env = hl::frozen_environment(t);
+  const model::Environment env = hl::frozen_environment(t.operating_point());
   Eigen::MatrixXd a_ff(10, 10);
   for (int i = 0; i < 10; ++i)
     for (int j = 0; j < 10; ++j)

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "linearize/helicopter.hpp"
 #include "model/case_loader.hpp"
 #include "model/point_loader.hpp"
 #include "model/units.hpp"
@@ -77,6 +78,24 @@ TEST_F(PointChain, TrimJsonPointEvaluatesToItsTrim) {
   EXPECT_NEAR(ev.x_dot[sx::x], 40.0 * kKnot, 1e-4);  // flying forward at the trim speed
   // By index: the hover point.
   EXPECT_EQ(model::load_point(file.string(), {0, {}, {}}).x, r[0].x);
+}
+
+TEST_F(PointChain, TrimJsonPointLinearizesLikeItsTrim) {
+  // The operating point read from trim.json is the trim's own (state, controls, default
+  // environment, activation), so the linearizer, which takes nothing else, gives the trim's
+  // linearization bit for bit.
+  const auto& r = *results;
+  ASSERT_TRUE(r.at(1).converged);
+  const fs::path file = dir / "trim_linearize.json";
+  reports::write_atomic(file, reports::trim_json("cases/bo105.json", {{&r[1], 40.0, "ht"}}));
+  const model::OperatingPoint pt = model::load_point(file.string());
+  const linearize::HelicopterLinearization from_file = linearize::linearize_point(*aircraft, pt);
+  const linearize::HelicopterLinearization from_trim = linearize::linearize_trim(*aircraft, r[1]);
+  EXPECT_EQ(from_file.environment.density_kg_m3, r[1].evaluation.density);
+  EXPECT_EQ(from_file.full.A, from_trim.full.A);
+  EXPECT_EQ(from_file.full.B, from_trim.full.B);
+  EXPECT_EQ(from_file.reduced.A, from_trim.reduced.A);
+  EXPECT_EQ(from_file.reduced.B, from_trim.reduced.B);
 }
 
 TEST_F(PointChain, LinearModelTrimPointEvaluatesToItsTrim) {

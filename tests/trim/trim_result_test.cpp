@@ -1,0 +1,86 @@
+// The trim's result as the rest of the pipeline sees it (issue 22, deliverable 2): the operating
+// point a TrimResult converts to carries its state, controls, environment and activation
+// exactly, and it is the point the model was evaluated at (the evaluation and the density are
+// reproduced bit for bit from it alone).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "model/operating_point.hpp"
+#include "model/test_support.hpp"
+#include "trim/trim.hpp"
+
+namespace heliwake::trim {
+namespace {
+
+namespace sx = model::sx;
+
+TEST(TrimResult, OperatingPointCarriesStateControlsEnvironmentAndActivationExactly) {
+  // Every field set to a distinct value that no default has: a dropped or swapped field shows.
+  TrimResult r;
+  for (int i = 0; i < model::kStateCount; ++i) r.x[i] = 0.1 * (i + 1) + 1.0 / 3.0;
+  for (int k = 0; k < model::kControlCount; ++k) r.u[k] = -0.01 * (k + 1) - 1.0 / 7.0;
+  r.environment.density_from_altitude = false;
+  r.environment.density_kg_m3 = 1.0 / 1.1;
+  r.environment.temperature_offset_k = 12.5;
+  r.environment.wind_E = model::Vec3(1.0 / 3.0, -2.0, 0.25);
+  r.environment.wind_in_body = true;
+  r.environment.wind_B = model::Vec3(-0.5, 1.0 / 9.0, 3.0);
+  for (int t = 0; t < model::kWakeTargetCount; ++t)
+    r.activation.a[static_cast<std::size_t>(t)] = 0.125 * (t + 1);
+  std::array<double, model::kWakeTargetCount> seen{};
+  for (int t = 0; t < model::kWakeTargetCount; ++t)
+    seen[static_cast<std::size_t>(t)] = 0.04 + 0.001 * t;
+  r.activation.wake_lambda0 = seen;
+
+  const model::OperatingPoint p = r.operating_point();
+  EXPECT_EQ(p.x, r.x);
+  EXPECT_EQ(p.u, r.u);
+  EXPECT_EQ(p.environment.density_from_altitude, r.environment.density_from_altitude);
+  EXPECT_EQ(p.environment.density_kg_m3, r.environment.density_kg_m3);
+  EXPECT_EQ(p.environment.temperature_offset_k, r.environment.temperature_offset_k);
+  EXPECT_EQ(p.environment.wind_E, r.environment.wind_E);
+  EXPECT_EQ(p.environment.wind_in_body, r.environment.wind_in_body);
+  EXPECT_EQ(p.environment.wind_B, r.environment.wind_B);
+  EXPECT_EQ(p.activation.a, r.activation.a);
+  ASSERT_TRUE(p.activation.wake_lambda0.has_value());
+  EXPECT_EQ(*p.activation.wake_lambda0, seen);
+}
+
+TEST(TrimResult, OperatingPointIsWhereTheTrimEvaluatedTheModel) {
+  // A trim away from the defaults (climb, sideslip, altitude, wind, wake partly on): the model
+  // evaluated at the operating point alone is the trim's own evaluation, bit for bit, and
+  // model::air_density (what the linearizer freezes) is the density that evaluation used, which
+  // is independently the ISA density at the trim altitude.
+  const model::Aircraft& ac = test::bo105();
+  Trimmer trimmer(ac);
+  FlightCondition c;
+  c.airspeed_m_s = 30.0;
+  c.flight_path_rad = 2.0 * test::kDeg;
+  c.sideslip_rad = 3.0 * test::kDeg;
+  c.altitude_m = 1500.0;
+  c.wind_E = model::Vec3(2.0, -1.0, 0.0);
+  const model::WakeActivation half = model::WakeActivation::all(0.5);
+  const TrimResult r = trimmer.solve(c, half);
+  ASSERT_TRUE(r.converged) << r.message;
+
+  const model::OperatingPoint p = r.operating_point();
+  const model::Evaluation ev = model::evaluate(ac, p.x, p.u, p.environment, p.activation);
+  EXPECT_EQ(ev.x_dot, r.evaluation.x_dot);
+  EXPECT_EQ(ev.density, r.evaluation.density);
+  EXPECT_EQ(model::air_density(p), r.evaluation.density);
+  EXPECT_EQ(p.x[sx::z], -c.altitude_m);
+  EXPECT_EQ(model::air_density(p), model::isa_density(c.altitude_m));
+  EXPECT_EQ(p.environment.wind_E, c.wind_E);
+  EXPECT_EQ(p.activation.a, half.a);
+  // A fixed density is taken as it is.
+  model::OperatingPoint fixed = p;
+  fixed.environment.density_from_altitude = false;
+  fixed.environment.density_kg_m3 = 0.9;
+  EXPECT_EQ(model::air_density(fixed), 0.9);
+}
+
+}  // namespace
+}  // namespace heliwake::trim
