@@ -56,7 +56,7 @@ RootLocus root_locus(const model::Aircraft& aircraft, const trim::TrimResult& wa
                      const RootLocusOptions& options) {
   if (!wake_off_trim.converged)
     throw std::invalid_argument("root_locus: the wake-off trim is not converged (" +
-                                wake_off_trim.status + ")");
+                                std::string(trim::to_string(wake_off_trim.status)) + ")");
   for (double a : wake_off_trim.activation.a)
     if (a != 0.0) throw std::invalid_argument("root_locus: the start trim must be wake off");
   if (options.activation_steps < 0 || options.activation_steps == 1)
@@ -92,7 +92,7 @@ RootLocus root_locus(const model::Aircraft& aircraft, const trim::TrimResult& wa
       step.u = current.u;
       if (!current.converged) {
         locus.message = "trim failed at a = " + std::to_string(step.activation) + " (" +
-                        current.status + "): " + current.message;
+                        std::string(trim::to_string(current.status)) + "): " + current.message;
         locus.steps.push_back(std::move(step));
         break;
       }

@@ -61,7 +61,7 @@ LinearizedPoint make_linearized_point(const model::Aircraft& aircraft, const tri
 struct LocusStep {
   double activation = 0.0;  ///< a
   bool converged = false;
-  std::string trim_status;
+  trim::SolveStatus trim_status = trim::SolveStatus::failed;
   int trim_iterations = 0;
   model::State x = model::State::Zero();        ///< trim state
   model::Controls u = model::Controls::Zero();  ///< trim controls

@@ -111,7 +111,7 @@ namespace {
 void check_inputs(const trim::TrimResult& off_trim, const SensitivityOptions& options) {
   if (!off_trim.converged)
     throw std::invalid_argument("activation_sensitivity: the wake-off trim did not converge (" +
-                                off_trim.status +
+                                std::string(trim::to_string(off_trim.status)) +
                                 (off_trim.message.empty() ? "" : ": " + off_trim.message) +
                                 "): a sensitivity needs the trim point");
   for (double a : off_trim.activation.a)
@@ -179,7 +179,8 @@ void add_retrimmed_derivatives(const model::Aircraft& aircraft, const trim::Trim
     cs.evaluations += t.evaluations;
     if (!t.converged) {
       cs.retrim_note = "re-trim at a = " + model::format_value(a) + " did not converge (" +
-                       t.status + (t.message.empty() ? "" : ": " + t.message) + ")";
+                       std::string(trim::to_string(t.status)) +
+                       (t.message.empty() ? "" : ": " + t.message) + ")";
       return;
     }
     eig[static_cast<std::size_t>(k)] =

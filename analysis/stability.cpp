@@ -157,7 +157,8 @@ StabilityCell stability_cell(const LinearizedPoint& off, const LinearizedPoint& 
   cell.configuration = configuration;
   if (!off.trim.converged || !on.trim.converged || on.modes.modes.empty()) {
     cell.message = !off.trim.converged ? "wake-off trim not converged"
-                                       : "wake-on trim not converged (" + on.trim.status + ")";
+                                       : "wake-on trim not converged (" +
+                                             std::string(trim::to_string(on.trim.status)) + ")";
     return cell;
   }
   cell.valid = true;

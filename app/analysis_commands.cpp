@@ -68,7 +68,7 @@ bool trim_and_linearize(const std::string& case_path, double speed_kt, double al
   point.trim = trim_for_linearization(point.aircraft, speed_kt, activation, verbose, continuation,
                                       condition);
   if (!point.trim.converged) {
-    std::cerr << "trim failed at " << speed_kt << " kt (" << point.trim.status
+    std::cerr << "trim failed at " << speed_kt << " kt (" << trim::to_string(point.trim.status)
               << "): " << point.trim.message << "; nothing written\n";
     return false;
   }
@@ -213,7 +213,7 @@ ordered_json analysis_json(const AnalyseArgs& args, const model::Aircraft& aircr
     act[model::kWakeTargetNames[static_cast<std::size_t>(k)]] =
         trim.activation.a[static_cast<std::size_t>(k)];
   op["trim"] = {{"converged", trim.converged},
-                {"status", trim.status},
+                {"status", std::string(trim::to_string(trim.status))},
                 {"iterations", trim.iterations},
                 {"scaled_residual", json_number(trim.scaled_residual)}};
   ordered_json& controls = op["controls_deg"];
@@ -256,7 +256,7 @@ int run_analyse(const AnalyseArgs& args) {
 
   std::printf("%s at %g kt%s, wake %s (trim %s, %d iterations)\n\n", point.aircraft.name.c_str(),
               args.speed_kt, altitude_text(args.altitude_m).c_str(), args.wake.c_str(),
-              point.trim.status.c_str(), point.trim.iterations);
+              std::string(trim::to_string(point.trim.status)).c_str(), point.trim.iterations);
   std::printf("Condensed 8-state model {phi theta p q r u v w}:\n%s\n",
               damp_table(a.reduced_modes).c_str());
   std::printf("18-state model (body, flap, inflow):\n%s", damp_table(a.full_modes).c_str());

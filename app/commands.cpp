@@ -176,7 +176,7 @@ int run_trim(const std::string& case_path, const std::string& speeds_text,
       std::cerr << "trim failed at " << speeds[i] << " kt"
                 << (sideslips.size() > 1 ? ", sideslip " + model::format_value(betas[i]) + " deg"
                                          : std::string())
-                << " (" << r.status << "): " << r.message << "\n";
+                << " (" << trim::to_string(r.status) << "): " << r.message << "\n";
     }
   }
   const std::string csv = reports::trim_csv(rows);
@@ -208,8 +208,8 @@ int run_wake(const std::string& case_path, const std::string& point_path,
     const trim::TrimResult r =
         trim_for_linearization(ac, speed_kt, activation, false, continuation);
     if (!r.converged) {
-      std::cerr << "trim failed at " << speed_kt << " kt (" << r.status << "): " << r.message
-                << "\n";
+      std::cerr << "trim failed at " << speed_kt << " kt (" << trim::to_string(r.status)
+                << "): " << r.message << "\n";
       return 1;
     }
     x = r.x;

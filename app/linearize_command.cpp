@@ -87,10 +87,11 @@ ordered_json linearization_json(const LinearizeArgs& args, const model::Aircraft
   ordered_json& controls = op["controls"];
   for (int k = 0; k < model::kControlCount; ++k)
     controls[std::string(model::kControlTable[static_cast<std::size_t>(k)].name)] = trim.u[k];
-  op["trim"] = {{"converged", trim.converged},       {"status", trim.status},
-                {"iterations", trim.iterations},     {"attempts", trim.attempts},
-                {"evaluations", trim.evaluations},   {"scaled_residual", num(trim.scaled_residual)},
-                {"continuation_kt", continuation_kt}};
+  op["trim"] = {
+      {"converged", trim.converged},       {"status", std::string(trim::to_string(trim.status))},
+      {"iterations", trim.iterations},     {"attempts", trim.attempts},
+      {"evaluations", trim.evaluations},   {"scaled_residual", num(trim.scaled_residual)},
+      {"continuation_kt", continuation_kt}};
 
   // How the Jacobians were obtained.
   // `auto` is the region method with amplitudes from the nonlinear doublet responses.
@@ -180,7 +181,7 @@ int run_linearize(const LinearizeArgs& args) {
   const trim::TrimResult trim = trim_for_linearization(aircraft, args.speed_kt, activation,
                                                        args.verbose, continuation, condition);
   if (!trim.converged) {
-    std::cerr << "trim failed at " << args.speed_kt << " kt (" << trim.status
+    std::cerr << "trim failed at " << args.speed_kt << " kt (" << trim::to_string(trim.status)
               << "): " << trim.message << "; nothing written\n";
     return 1;
   }

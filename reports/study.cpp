@@ -37,7 +37,7 @@ PointRecord point_from_trim(const model::Aircraft& aircraft, double speed_kt,
   PointRecord p;
   p.speed_kt = speed_kt;
   p.converged = t.converged;
-  p.status = t.status;
+  p.status = trim::to_string(t.status);
   p.message = t.message;
   p.iterations = t.iterations;
   p.attempts = t.attempts;

@@ -196,7 +196,7 @@ std::string trim_json(const std::string& case_path, const std::vector<TrimJsonPo
                       {"turn_rate_deg_s", tp.turn_rate_deg_s},
                       {"altitude_m", tp.altitude_m}};
     p["converged"] = r.converged;
-    p["status"] = r.status;
+    p["status"] = std::string(trim::to_string(r.status));
     p["message"] = r.message;
     p["iterations"] = r.iterations;
     p["model_evaluations"] = r.evaluations;

@@ -395,6 +395,16 @@ std::string_view to_string(SolveStatus status) noexcept {
   return "unknown";
 }
 
+std::ostream& operator<<(std::ostream& os, SolveStatus status) { return os << to_string(status); }
+
+std::optional<SolveStatus> solve_status_from_string(std::string_view name) noexcept {
+  for (SolveStatus s :
+       {SolveStatus::converged, SolveStatus::max_iterations, SolveStatus::time_limit,
+        SolveStatus::infeasible, SolveStatus::evaluation_error, SolveStatus::failed})
+    if (to_string(s) == name) return s;
+  return std::nullopt;
+}
+
 /// Every Ipopt solve makes MUMPS allocate and free its factorisation workspace (megabytes even
 /// for a 17 x 17 system). With glibc's default thresholds the freed top of the heap goes back to
 /// the kernel after each solve and the next solve page-faults it in again: a third of the solve

@@ -19,7 +19,9 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -73,8 +75,13 @@ enum class SolveStatus {
   failed,            ///< Any other failure (Ipopt numerical trouble, restoration failure, ...).
 };
 
-/// Name of the enumerator ("converged", "max_iterations", ...).
+/// Name of the enumerator ("converged", "max_iterations", ...): the text every output file and
+/// message shows (trim.json, the linearization's and the study's trim records).
 std::string_view to_string(SolveStatus status) noexcept;
+/// Inverse of to_string; std::nullopt for any other text.
+std::optional<SolveStatus> solve_status_from_string(std::string_view name) noexcept;
+/// Writes to_string(status).
+std::ostream& operator<<(std::ostream& os, SolveStatus status);
 
 /// Outcome of one solve.
 struct SolveResult {

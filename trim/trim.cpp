@@ -176,7 +176,7 @@ TrimResult Trimmer::solve(const FlightCondition& c, const model::WakeActivation&
   }
   result.evaluations = evaluations;
   result.converged = sr.status == SolveStatus::converged;
-  result.status = std::string(to_string(sr.status));
+  result.status = sr.status;
   result.message = result.converged ? std::string() : sr.message;
   result.scaled_residual = sr.scaled_residual;
   for (std::size_t k = 0; k < kEquationStates.size(); ++k)

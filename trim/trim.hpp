@@ -39,8 +39,9 @@ struct TrimOptions {
 
 /// Outcome of one trim.
 struct TrimResult {
-  bool converged = false;
-  std::string status;    ///< to_string(SolveStatus) of the last attempt
+  bool converged = false;  ///< status == SolveStatus::converged
+  /// Status of the last attempt; to_string(status) is its text in every output.
+  SolveStatus status = SolveStatus::failed;
   std::string message;   ///< reason when not converged
   int iterations = 0;    ///< over all attempts
   long evaluations = 0;  ///< model evaluations over all attempts

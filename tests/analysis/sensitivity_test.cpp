@@ -228,7 +228,7 @@ TEST(Sensitivity, FrequencyAndDampingDerivativesFollowFromTheEigenvalueDerivativ
 TEST(Sensitivity, RefusesAnUnconvergedTrim) {
   trim::TrimResult failed = off_trim_40kt();
   failed.converged = false;
-  failed.status = "max_iterations";
+  failed.status = trim::SolveStatus::max_iterations;
   EXPECT_THROW((void)analysis::activation_sensitivity(bo105(), failed,
                                                       analysis::paper_wake_configurations()),
                std::invalid_argument);

@@ -209,7 +209,7 @@ TEST(StabilityCell, IdenticalPointsShowNoChange) {
   // A failed wake-on trim gives an invalid cell with the reason, not an exception.
   analysis::LinearizedPoint failed = off;
   failed.trim.converged = false;
-  failed.trim.status = "max_iterations";
+  failed.trim.status = trim::SolveStatus::max_iterations;
   const analysis::StabilityCell bad = analysis::stability_cell(off, failed, "ht", nullptr);
   EXPECT_FALSE(bad.valid);
   EXPECT_NE(bad.message.find("max_iterations"), std::string::npos);

@@ -13,6 +13,7 @@
 
 #include "linearize/helicopter.hpp"
 #include "model/case_loader.hpp"
+#include "model/json_reader.hpp"
 #include "model/point_loader.hpp"
 #include "model/units.hpp"
 #include "reports/files.hpp"
@@ -96,6 +97,31 @@ TEST_F(PointChain, TrimJsonPointLinearizesLikeItsTrim) {
   EXPECT_EQ(from_file.full.B, from_trim.full.B);
   EXPECT_EQ(from_file.reduced.A, from_trim.reduced.A);
   EXPECT_EQ(from_file.reduced.B, from_trim.reduced.B);
+}
+
+TEST_F(PointChain, TrimStatusIsWrittenAsItsTextAndNamedWhenLoaded) {
+  // TrimResult::status is a trim::SolveStatus; trim.json and the study's trim record carry its
+  // text (trim::to_string), and the loader names it when it refuses an unconverged point.
+  const auto& r = *results;
+  ASSERT_TRUE(r.at(0).converged && r.at(1).converged);
+  trim::TrimResult failed = r[1];
+  failed.converged = false;
+  failed.status = trim::SolveStatus::max_iterations;
+  const fs::path file = dir / "trim_status.json";
+  reports::write_atomic(
+      file, reports::trim_json("cases/bo105.json", {{&r[0], 0.0, "ht"}, {&failed, 40.0, "ht"}}));
+  const auto doc = nlohmann::json::parse(reports::read_text(file));
+  EXPECT_EQ(doc.at("points").at(0).at("status"), "converged");
+  EXPECT_EQ(doc.at("points").at(1).at("status"), "max_iterations");
+  EXPECT_EQ(reports::point_from_trim(*aircraft, 0.0, r[0]).status, "converged");
+  EXPECT_EQ(reports::point_from_trim(*aircraft, 40.0, failed).status, "max_iterations");
+  try {
+    (void)model::load_point(file.string(), {1, {}, {}});
+    ADD_FAILURE() << "an unconverged point loaded";
+  } catch (const model::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did not converge (max_iterations)"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(PointChain, LinearModelTrimPointEvaluatesToItsTrim) {

@@ -1,12 +1,16 @@
 // The trim's result as the rest of the pipeline sees it (issue 22, deliverable 2): the operating
 // point a TrimResult converts to carries its state, controls, environment and activation
 // exactly, and it is the point the model was evaluated at (the evaluation and the density are
-// reproduced bit for bit from it alone).
+// reproduced bit for bit from it alone); its status is a SolveStatus whose text the outputs show.
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <string_view>
+#include <utility>
 
 #include "model/operating_point.hpp"
 #include "model/test_support.hpp"
@@ -80,6 +84,29 @@ TEST(TrimResult, OperatingPointIsWhereTheTrimEvaluatedTheModel) {
   fixed.environment.density_from_altitude = false;
   fixed.environment.density_kg_m3 = 0.9;
   EXPECT_EQ(model::air_density(fixed), 0.9);
+}
+
+TEST(SolveStatus, TextIsWhatTheOutputsShowAndReadsBack) {
+  // These texts are in trim.json, the linearization's JSON and the study's trim records: a
+  // changed spelling changes output files.
+  const std::array<std::pair<SolveStatus, std::string_view>, 6> texts{{
+      {SolveStatus::converged, "converged"},
+      {SolveStatus::max_iterations, "max_iterations"},
+      {SolveStatus::time_limit, "time_limit"},
+      {SolveStatus::infeasible, "infeasible"},
+      {SolveStatus::evaluation_error, "evaluation_error"},
+      {SolveStatus::failed, "failed"},
+  }};
+  for (const auto& [status, text] : texts) {
+    EXPECT_EQ(to_string(status), text);
+    EXPECT_EQ(solve_status_from_string(text), status) << text;
+  }
+  for (std::string_view other : {"", "Converged", "Solve_Succeeded", "unknown", "converged "})
+    EXPECT_EQ(solve_status_from_string(other), std::nullopt) << "'" << other << "'";
+  // A TrimResult that never ran is not converged.
+  const TrimResult none;
+  EXPECT_FALSE(none.converged);
+  EXPECT_EQ(none.status, SolveStatus::failed);
 }
 
 }  // namespace

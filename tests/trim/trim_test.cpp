@@ -198,6 +198,7 @@ TEST(Trim, ImpossibleConditionsFailWithAMessage) {
     Trimmer t(heavy);
     const TrimResult r = t.solve(FlightCondition{}, model::WakeActivation::off());
     EXPECT_FALSE(r.converged);
+    EXPECT_NE(r.status, SolveStatus::converged);
     EXPECT_FALSE(r.message.empty());
     EXPECT_LT(r.wall_time_s, 10.0);
   }
@@ -216,8 +217,10 @@ TEST(Trim, ImpossibleConditionsFailWithAMessage) {
       t.sweep(speeds, FlightCondition{}, model::WakeActivation::off());
   ASSERT_EQ(sweep.size(), 4u);
   EXPECT_TRUE(sweep[0].converged) << sweep[0].message;
+  EXPECT_EQ(sweep[0].status, SolveStatus::converged);
   EXPECT_TRUE(sweep[1].converged) << sweep[1].message;
   EXPECT_FALSE(sweep[2].converged);
+  EXPECT_NE(sweep[2].status, SolveStatus::converged);
   EXPECT_TRUE(sweep[3].converged) << sweep[3].message;
   EXPECT_LE(scaled_model_residual(ac, sweep[3]), kTrimTolerance);
 }
