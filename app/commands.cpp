@@ -171,6 +171,11 @@ int run_trim(const std::string& case_path, const std::string& speeds_text,
     rows.push_back({&records[i], config, climb_deg, betas[i], turn_rate_deg_s, altitude_m});
     json_points.push_back(
         {&r, speeds[i], config, climb_deg, betas[i], turn_rate_deg_s, altitude_m});
+    if (verbose)
+      std::cerr << "trim " << speeds[i] << " kt"
+                << (sideslips.size() > 1 ? ", sideslip " + model::format_value(betas[i]) + " deg"
+                                         : std::string())
+                << ": " << r.brief() << "\n";
     if (!r.converged) {
       ++failed;
       std::cerr << "trim failed at " << speeds[i] << " kt"
@@ -366,7 +371,8 @@ void register_commands(CLI::App& app, Handlers& handlers) {
                     "Heading rate of a steady turn (deg/s, right positive)");
     cmd->add_option("--altitude-m", a->altitude, kAltitudeHelp);
     cmd->add_option("--out", a->out, "Output folder (default: CSV on stdout)");
-    cmd->add_flag("--verbose", a->verbose, "Print the Ipopt iteration log on stderr");
+    cmd->add_flag("--verbose", a->verbose,
+                  "Print the Ipopt iteration log and a one-line summary per point on stderr");
     cmd->callback([&handlers, a] {
       handlers.selected = [a] {
         return run_trim(a->path, a->speeds, a->wake, a->climb, a->sideslip, a->turn_rate,

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -397,6 +398,23 @@ std::string_view to_string(SolveStatus status) noexcept {
 
 std::ostream& operator<<(std::ostream& os, SolveStatus status) { return os << to_string(status); }
 
+std::string brief_line(SolveStatus status, int iterations, std::string_view detail,
+                       double scaled_residual, long evaluations, double wall_time_s) {
+  char numbers[96];
+  std::snprintf(numbers, sizeof numbers, ", residual %.2g, %ld evaluations, %.1f ms",
+                scaled_residual, evaluations, 1e3 * wall_time_s);
+  return std::string(to_string(status)) + (status == SolveStatus::converged ? " in " : " after ") +
+         std::to_string(iterations) + (iterations == 1 ? " iteration" : " iterations") +
+         std::string(detail) + numbers;
+}
+
+std::string SolveSummary::brief() const {
+  const std::string detail =
+      failed_evaluations > 0 ? " (" + std::to_string(failed_evaluations) + " failed evaluations)"
+                             : std::string();
+  return brief_line(status, iterations, detail, scaled_residual, evaluations, wall_time_s);
+}
+
 std::optional<SolveStatus> solve_status_from_string(std::string_view name) noexcept {
   for (SolveStatus s :
        {SolveStatus::converged, SolveStatus::max_iterations, SolveStatus::time_limit,
@@ -533,7 +551,7 @@ SquareSolver& SquareSolver::operator=(SquareSolver&&) noexcept = default;
 const SolverOptions& SquareSolver::options() const noexcept { return impl_->options; }
 void SquareSolver::set_verbose(bool verbose) noexcept { impl_->options.verbose = verbose; }
 
-SolveResult SquareSolver::solve(const SquareProblem& problem, const Eigen::VectorXd& x0) {
+SolveSummary SquareSolver::solve(const SquareProblem& problem, const Eigen::VectorXd& x0) {
   validate(problem, x0);
   const SolverOptions& opts = impl_->options;
 
@@ -544,7 +562,7 @@ SolveResult SquareSolver::solve(const SquareProblem& problem, const Eigen::Vecto
   const Ipopt::ApplicationReturnStatus code =
       impl_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(tnlp)));
 
-  SolveResult result;
+  SolveSummary result;
   result.ipopt_code = static_cast<int>(code);
   const bool evaluable = tnlp->final_point(result.x, result.f);
   result.scaled_residual = evaluable ? scaled_inf_norm(result.f, problem.f_scale)

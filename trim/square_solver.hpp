@@ -44,7 +44,9 @@ struct SquareProblem {
   Eigen::VectorXd x_scale, f_scale;
 };
 
-/// Solver settings. Every solve is bounded by max_iterations and max_time_s.
+/// Solver settings, set by name (designated initialisers, e.g.
+/// `SolverOptions{.tolerance = 1e-9, .max_iterations = 60}`); every field left out keeps the
+/// default below. Every solve is bounded by max_iterations and max_time_s.
 struct SolverOptions {
   /// Converged iff ||F(x) / f_scale||_inf <= tolerance at the returned x (checked by us).
   double tolerance = 1e-10;
@@ -83,8 +85,14 @@ std::optional<SolveStatus> solve_status_from_string(std::string_view name) noexc
 /// Writes to_string(status).
 std::ostream& operator<<(std::ostream& os, SolveStatus status);
 
+/// The one-line format of SolveSummary::brief and trim::TrimResult::brief: "<status> in|after
+/// <iterations> iteration(s)<detail>, residual <%.2g>, <evaluations> evaluations, <%.1f> ms"
+/// ("in" when converged); `detail` is inserted as given (e.g. " (2 attempts)").
+std::string brief_line(SolveStatus status, int iterations, std::string_view detail,
+                       double scaled_residual, long evaluations, double wall_time_s);
+
 /// Outcome of one solve.
-struct SolveResult {
+struct SolveSummary {
   SolveStatus status = SolveStatus::failed;
   std::string message;           ///< Human-readable summary (includes Ipopt's status name).
   int ipopt_code = 0;            ///< Ipopt::ApplicationReturnStatus as int.
@@ -95,6 +103,12 @@ struct SolveResult {
   long evaluations = 0;          ///< Calls of the residual callback, finite differences included.
   long failed_evaluations = 0;   ///< Calls that returned false or non-finite values.
   double wall_time_s = 0.0;      ///< Wall time of the solve, excluding waiting for the Ipopt lock.
+
+  /// One line, no newline (brief_line): "converged in 12 iterations, residual 3.1e-10, 214
+  /// evaluations, 4.2 ms"; a failed solve says "<status> after ..." and, if any, how many
+  /// evaluations failed ("... 7 iterations (3 failed evaluations), ..."). For logs and
+  /// messages; no output file contains it (it holds the wall time).
+  [[nodiscard]] std::string brief() const;
 };
 
 /// Solves square systems with one Ipopt application that is created and initialised once and
@@ -118,7 +132,7 @@ class SquareSolver {
   /// on or outside them). Throws std::invalid_argument if the problem is malformed (empty,
   /// mismatched sizes, missing residual, non-positive or non-finite scales, lower >= upper,
   /// non-finite x0); every other failure is reported in the result.
-  [[nodiscard]] SolveResult solve(const SquareProblem& problem, const Eigen::VectorXd& x0);
+  [[nodiscard]] SolveSummary solve(const SquareProblem& problem, const Eigen::VectorXd& x0);
 
   [[nodiscard]] const SolverOptions& options() const noexcept;
   void set_verbose(bool verbose) noexcept;

@@ -166,7 +166,7 @@ TrimResult Trimmer::solve(const FlightCondition& c, const model::WakeActivation&
     guesses.push_back(z);
   }
   const int max_attempts = 1 + options_.max_retries;
-  SolveResult sr;
+  SolveSummary sr;
   for (std::size_t g = 0; g < guesses.size() && result.attempts < max_attempts; ++g) {
     Eigen::VectorXd z0 = guesses[g].cwiseMax(problem.lower).cwiseMin(problem.upper);
     sr = solver_.solve(problem, z0);
@@ -200,6 +200,12 @@ TrimResult Trimmer::solve(const FlightCondition& c, const model::WakeActivation&
   }
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
+}
+
+std::string TrimResult::brief() const {
+  return brief_line(status, iterations,
+                    " (" + std::to_string(attempts) + (attempts == 1 ? " attempt)" : " attempts)"),
+                    scaled_residual, evaluations, wall_time_s);
 }
 
 std::vector<TrimResult> Trimmer::sweep(const std::vector<double>& airspeeds, FlightCondition base,

@@ -31,8 +31,12 @@ struct FlightCondition {
   model::Vec3 wind_E = model::Vec3::Zero();
 };
 
+/// Trim settings, set by name like SolverOptions (`TrimOptions{.max_retries = 0}`).
 struct TrimOptions {
-  SolverOptions solver{1e-9, 60, 2.0, false, 1e-7};
+  /// The trim's solve settings (docs/model.md §7): scaled residual <= 1e-9, at most 60 iterations
+  /// and 2 s per attempt (~10 ms needed, docs/scaling.md); verbose and fd_relative_step as in
+  /// SolverOptions.
+  SolverOptions solver{.tolerance = 1e-9, .max_iterations = 60, .max_time_s = 2.0};
   /// Extra starting guesses tried after the first one fails (momentum guess, reset rotor states).
   int max_retries = 2;
 };
@@ -56,6 +60,11 @@ struct TrimResult {
   model::WakeActivation activation;
   FlightCondition condition;
   model::Evaluation evaluation;  ///< the model at the trim point
+
+  /// One line, no newline (trim::brief_line): "converged in 12 iterations (1 attempt), residual
+  /// 3.1e-10, 214 evaluations, 4.2 ms", iterations and evaluations over all attempts. For logs
+  /// and messages; no output file contains it (it holds the wall time).
+  [[nodiscard]] std::string brief() const;
 
   /// The trimmed point: x, u, environment and activation, exactly (what the linearizer takes).
   [[nodiscard]] model::OperatingPoint operating_point() const {

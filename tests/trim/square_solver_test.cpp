@@ -110,7 +110,7 @@ TEST(SquareSolver, LinearSystemMatchesExactSolution) {
     return true;
   };
   SquareSolver solver;
-  const SolveResult r = solver.solve(p, Eigen::Vector3d(10, -10, 10));
+  const SolveSummary r = solver.solve(p, Eigen::Vector3d(10, -10, 10));
   ASSERT_EQ(r.status, SolveStatus::converged) << r.message;
   const Eigen::Vector3d exact = a.lu().solve(b);
   // ||A⁻¹||_inf < 1, so a residual <= 1e-10 bounds the error by 1e-10; 1e-9 leaves margin.
@@ -127,7 +127,7 @@ TEST(SquareSolver, BoundSelectsPositiveRootOfCircleAndLine) {
   p.lower[0] = 0.0;  // x >= 0 excludes the root −(√2, √2)
   SquareSolver solver;
   const Eigen::Vector2d x0(1.0, 0.0);
-  const SolveResult r = solver.solve(p, x0);
+  const SolveSummary r = solver.solve(p, x0);
   ASSERT_EQ(r.status, SolveStatus::converged) << r.message;
   // The Jacobian at the root has singular values ~1-4: error <= ~1e-10; 1e-9 leaves margin.
   EXPECT_NEAR(r.x[0], std::sqrt(2.0), 1e-9);
@@ -137,7 +137,7 @@ TEST(SquareSolver, BoundSelectsPositiveRootOfCircleAndLine) {
 
   // From the same start without the bound, Ipopt's filter line search ends at the negative
   // root: the bound is what selects the root, not the start.
-  const SolveResult free = solver.solve(circle_line(), x0);
+  const SolveSummary free = solver.solve(circle_line(), x0);
   ASSERT_EQ(free.status, SolveStatus::converged) << free.message;
   EXPECT_NEAR(free.x[0], -std::sqrt(2.0), 1e-9);  // same reasoning as above
 }
@@ -146,7 +146,7 @@ TEST(SquareSolver, WidelyScaledSixteenUnknownsConverge) {
   const ScaledSystem sys;
   const SquareProblem p = sys.problem();
   SquareSolver solver;
-  const SolveResult r = solver.solve(p, sys.start());
+  const SolveSummary r = solver.solve(p, sys.start());
   ASSERT_EQ(r.status, SolveStatus::converged) << r.message;
   // Scaled residual <= 1e-10 and a well-conditioned scaled Jacobian (diagonally dominant, scales
   // off by <= 3x) give a relative error ~1e-9 at worst; 1e-8 leaves margin.
@@ -165,7 +165,7 @@ TEST(SquareSolver, NoSolutionInsideBoundsGivesUpAsInfeasible) {
   p.lower = Eigen::Vector2d(-1.0, -1.0);  // the roots ±(√2, √2) lie outside the box
   p.upper = Eigen::Vector2d(1.0, 1.0);
   SquareSolver solver;
-  const SolveResult r = solver.solve(p, Eigen::Vector2d(0.5, 0.2));
+  const SolveSummary r = solver.solve(p, Eigen::Vector2d(0.5, 0.2));
   EXPECT_EQ(r.status, SolveStatus::infeasible) << r.message;
   EXPECT_GT(r.scaled_residual, 1.0);  // min of |x²+y²−4| over the box (x = y) is 2
   EXPECT_TRUE((r.x.array() >= -1.0).all() && (r.x.array() <= 1.0).all());
@@ -175,7 +175,7 @@ TEST(SquareSolver, IterationLimitIsReported) {
   SolverOptions options;
   options.max_iterations = 1;
   SquareSolver solver(options);
-  const SolveResult r = solver.solve(circle_line(), Eigen::Vector2d(50.0, 1.0));
+  const SolveSummary r = solver.solve(circle_line(), Eigen::Vector2d(50.0, 1.0));
   EXPECT_EQ(r.status, SolveStatus::max_iterations) << r.message;
   EXPECT_LE(r.iterations, 1);
 }
@@ -190,7 +190,7 @@ TEST(SquareSolver, WallTimeLimitIsReported) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));  // sleeping uses no CPU time
     return slow(x, f);
   };
-  const SolveResult r = solver.solve(p, Eigen::Vector2d(50.0, 1.0));  // needs ~8 iterations
+  const SolveSummary r = solver.solve(p, Eigen::Vector2d(50.0, 1.0));  // needs ~8 iterations
   EXPECT_EQ(r.status, SolveStatus::time_limit) << r.message;
 }
 
@@ -198,7 +198,7 @@ TEST(SquareSolver, ResidualRefusingEverythingIsAnEvaluationError) {
   SquareProblem p = circle_line();
   p.residual = [](const Eigen::VectorXd&, Eigen::VectorXd&) { return false; };
   SquareSolver solver;
-  const SolveResult r = solver.solve(p, Eigen::Vector2d(1.0, 1.0));
+  const SolveSummary r = solver.solve(p, Eigen::Vector2d(1.0, 1.0));
   EXPECT_EQ(r.status, SolveStatus::evaluation_error);
   EXPECT_NE(r.message.find("starting point"), std::string::npos) << r.message;
   EXPECT_GE(r.evaluations, 1);
@@ -212,7 +212,7 @@ TEST(SquareSolver, NonFiniteResidualIsAnEvaluationError) {
     return true;
   };
   SquareSolver solver;
-  const SolveResult r = solver.solve(p, Eigen::Vector2d(1.0, 1.0));
+  const SolveSummary r = solver.solve(p, Eigen::Vector2d(1.0, 1.0));
   EXPECT_EQ(r.status, SolveStatus::evaluation_error) << r.message;
 }
 
@@ -225,19 +225,19 @@ TEST(SquareSolver, ThrowingResidualIsAnEvaluationErrorWithItsMessage) {
     return good(x, f);
   };
   SquareSolver solver;
-  const SolveResult r = solver.solve(p, Eigen::Vector2d(3.0, 1.0));
+  const SolveSummary r = solver.solve(p, Eigen::Vector2d(3.0, 1.0));
   EXPECT_EQ(r.status, SolveStatus::evaluation_error);
   EXPECT_NE(r.message.find("rotor model exploded"), std::string::npos) << r.message;
   EXPECT_EQ(calls, 5);  // never called again after throwing
   EXPECT_EQ(r.evaluations, 5);
 
   p.residual = [](const Eigen::VectorXd&, Eigen::VectorXd&) -> bool { throw 42; };
-  const SolveResult r2 = solver.solve(p, Eigen::Vector2d(3.0, 1.0));
+  const SolveSummary r2 = solver.solve(p, Eigen::Vector2d(3.0, 1.0));
   EXPECT_EQ(r2.status, SolveStatus::evaluation_error);
   EXPECT_NE(r2.message.find("unknown type"), std::string::npos) << r2.message;
 
   // The solver is still usable afterwards.
-  const SolveResult r3 = solver.solve(circle_line(), Eigen::Vector2d(3.0, 1.0));
+  const SolveSummary r3 = solver.solve(circle_line(), Eigen::Vector2d(3.0, 1.0));
   EXPECT_EQ(r3.status, SolveStatus::converged) << r3.message;
 }
 
@@ -248,7 +248,7 @@ TEST(SquareSolver, WronglySizedResidualIsAnEvaluationError) {
     return true;
   };
   SquareSolver solver;
-  const SolveResult r = solver.solve(p, Eigen::Vector2d(1.0, 1.0));
+  const SolveSummary r = solver.solve(p, Eigen::Vector2d(1.0, 1.0));
   EXPECT_EQ(r.status, SolveStatus::evaluation_error);
   EXPECT_NE(r.message.find("size 3"), std::string::npos) << r.message;
 }
@@ -263,7 +263,7 @@ TEST(SquareSolver, DomainRestrictedResidualBacktracksAndConverges) {
     return true;
   };
   SquareSolver solver;
-  const SolveResult r = solver.solve(p, Eigen::VectorXd::Constant(1, 9.0));
+  const SolveSummary r = solver.solve(p, Eigen::VectorXd::Constant(1, 9.0));
   ASSERT_EQ(r.status, SolveStatus::converged) << r.message;
   EXPECT_NEAR(r.x[0], 1.0, 1e-9);  // |F'(1)| = 1/2: error = 2 x residual <= 2e-10
   EXPECT_GT(r.failed_evaluations, 0);
@@ -287,9 +287,9 @@ TEST(SquareSolver, ReusedSolverMatchesFreshSolversBitwise) {
         kind == 0 ? sys.start(k)
                   : Eigen::VectorXd(Eigen::Vector2d(kind == 1 ? 1.0 + 0.2 * k : 0.5 - 0.02 * k,
                                                     -0.5 + 0.05 * k));
-    const SolveResult a = reused.solve(p, x0);
+    const SolveSummary a = reused.solve(p, x0);
     SquareSolver fresh;
-    const SolveResult b = fresh.solve(p, x0);
+    const SolveSummary b = fresh.solve(p, x0);
     const SolveStatus expected = kind == 2 ? SolveStatus::infeasible : SolveStatus::converged;
     ASSERT_EQ(a.status, expected) << "k=" << k << ": " << a.message;
     ASSERT_EQ(b.status, expected) << "k=" << k << ": " << b.message;
@@ -318,7 +318,7 @@ TEST(SquareSolver, TimeLimitIsPerSolveNotPerSolverLifetime) {
   const std::clock_t c0 = std::clock();
   int solves = 0;
   while (static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC < 2.5 * o.max_time_s) {
-    const SolveResult r = solver.solve(p, sys.start(solves));
+    const SolveSummary r = solver.solve(p, sys.start(solves));
     ASSERT_EQ(r.status, SolveStatus::converged) << "solve " << solves << ": " << r.message;
     ++solves;
   }
@@ -331,7 +331,7 @@ TEST(SquareSolver, ConcurrentSolvesFromTwoThreadsBothConverge) {
   SquareProblem bounded = circle_line();
   bounded.lower[0] = 0.0;
   constexpr int kSolves = 10;
-  std::vector<SolveResult> results_a(kSolves), results_b(kSolves);
+  std::vector<SolveSummary> results_a(kSolves), results_b(kSolves);
   std::thread ta([&] {
     SquareSolver solver;
     for (int k = 0; k < kSolves; ++k)
@@ -368,7 +368,7 @@ TEST(SquareSolver, NestedSolveInsideResidualWorks) {
   SquareProblem outer = unbounded(1);
   outer.residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& f) {
     x_outer = x[0];
-    const SolveResult r = inner.solve(inner_problem, Eigen::VectorXd::Constant(1, 1.0));
+    const SolveSummary r = inner.solve(inner_problem, Eigen::VectorXd::Constant(1, 1.0));
     if (r.status != SolveStatus::converged) return false;
     f[0] = r.x[0] - 2.0;
     return true;
@@ -376,7 +376,7 @@ TEST(SquareSolver, NestedSolveInsideResidualWorks) {
   SolverOptions outer_options;
   outer_options.tolerance = 1e-9;
   SquareSolver solver(outer_options);
-  const SolveResult r = solver.solve(outer, Eigen::VectorXd::Constant(1, 5.0));
+  const SolveSummary r = solver.solve(outer, Eigen::VectorXd::Constant(1, 5.0));
   ASSERT_EQ(r.status, SolveStatus::converged) << r.message;
   EXPECT_NEAR(r.x[0], 10.0, 1e-7);  // dx/dy = 3y²+1 = 13 at y = 2: error <= 13 x 1e-9 + inner
 }
@@ -385,7 +385,7 @@ TEST(SquareSolver, OutputOnlyOnStderrAndOnlyWhenVerbose) {
   SquareSolver solver;
   testing::internal::CaptureStdout();
   testing::internal::CaptureStderr();
-  const SolveResult quiet = solver.solve(circle_line(), Eigen::Vector2d(3.0, 1.0));
+  const SolveSummary quiet = solver.solve(circle_line(), Eigen::Vector2d(3.0, 1.0));
   const std::string quiet_out = testing::internal::GetCapturedStdout();
   const std::string quiet_err = testing::internal::GetCapturedStderr();
   EXPECT_EQ(quiet.status, SolveStatus::converged);
@@ -396,7 +396,7 @@ TEST(SquareSolver, OutputOnlyOnStderrAndOnlyWhenVerbose) {
   EXPECT_TRUE(solver.options().verbose);
   testing::internal::CaptureStdout();
   testing::internal::CaptureStderr();
-  const SolveResult loud = solver.solve(circle_line(), Eigen::Vector2d(3.0, 1.0));
+  const SolveSummary loud = solver.solve(circle_line(), Eigen::Vector2d(3.0, 1.0));
   const std::string loud_out = testing::internal::GetCapturedStdout();
   const std::string loud_err = testing::internal::GetCapturedStderr();
   EXPECT_EQ(loud.status, SolveStatus::converged);

@@ -1,14 +1,18 @@
 // The trim's result as the rest of the pipeline sees it (issue 22, deliverable 2): the operating
 // point a TrimResult converts to carries its state, controls, environment and activation
 // exactly, and it is the point the model was evaluated at (the evaluation and the density are
-// reproduced bit for bit from it alone); its status is a SolveStatus whose text the outputs show.
+// reproduced bit for bit from it alone); its status is a SolveStatus whose text the outputs show;
+// the solvers' options are set by name with the former defaults, and their summaries print one
+// line (brief()).
 
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <utility>
 
@@ -107,6 +111,91 @@ TEST(SolveStatus, TextIsWhatTheOutputsShowAndReadsBack) {
   const TrimResult none;
   EXPECT_FALSE(none.converged);
   EXPECT_EQ(none.status, SolveStatus::failed);
+}
+
+TEST(TrimOptions, NamedDefaultsAreTheFormerPositionalOnes) {
+  // TrimOptions::solver was SolverOptions{1e-9, 60, 2.0, false, 1e-7}; the designated form must
+  // leave every field as it was (the field order of that aggregate is tolerance, max_iterations,
+  // max_time_s, verbose, fd_relative_step).
+  const SolverOptions former{1e-9, 60, 2.0, false, 1e-7};
+  const SolverOptions named = TrimOptions{}.solver;
+  EXPECT_EQ(named.tolerance, former.tolerance);
+  EXPECT_EQ(named.max_iterations, former.max_iterations);
+  EXPECT_EQ(named.max_time_s, former.max_time_s);
+  EXPECT_EQ(named.verbose, former.verbose);
+  EXPECT_EQ(named.fd_relative_step, former.fd_relative_step);
+  EXPECT_EQ(TrimOptions{}.max_retries, 2);
+  // The square solver's own defaults (square_solver.hpp).
+  const SolverOptions plain;
+  EXPECT_EQ(plain.tolerance, 1e-10);
+  EXPECT_EQ(plain.max_iterations, 100);
+  EXPECT_EQ(plain.max_time_s, 5.0);
+  EXPECT_FALSE(plain.verbose);
+  EXPECT_EQ(plain.fd_relative_step, 1e-7);
+  // A field set by name changes that field only.
+  const TrimOptions one{.solver = {.max_iterations = 7}};
+  EXPECT_EQ(one.solver.max_iterations, 7);
+  EXPECT_EQ(one.solver.tolerance, plain.tolerance);
+  EXPECT_EQ(one.max_retries, 2);
+}
+
+TEST(SolveSummary, BriefIsOneLineWithStatusIterationsResidualEvaluationsAndTime) {
+  SolveSummary s;
+  s.status = SolveStatus::converged;
+  s.iterations = 12;
+  s.scaled_residual = 3.1e-10;
+  s.evaluations = 214;
+  s.wall_time_s = 0.0042;
+  EXPECT_EQ(s.brief(), "converged in 12 iterations, residual 3.1e-10, 214 evaluations, 4.2 ms");
+  s.status = SolveStatus::max_iterations;
+  s.iterations = 60;
+  s.scaled_residual = 7.39;
+  s.evaluations = 1189;
+  s.failed_evaluations = 3;
+  s.wall_time_s = 0.0123;
+  EXPECT_EQ(s.brief(),
+            "max_iterations after 60 iterations (3 failed evaluations), residual 7.4, 1189 "
+            "evaluations, 12.3 ms");
+  s.status = SolveStatus::evaluation_error;
+  s.iterations = 1;
+  s.failed_evaluations = 0;
+  s.scaled_residual = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(s.brief(),
+            "evaluation_error after 1 iteration, residual inf, 1189 evaluations, 12.3 ms");
+}
+
+TEST(TrimResult, BriefCountsAttemptsAndIsOneLine) {
+  TrimResult r;
+  r.converged = true;
+  r.status = SolveStatus::converged;
+  r.iterations = 9;
+  r.attempts = 1;
+  r.scaled_residual = 2.5e-11;
+  r.evaluations = 180;
+  r.wall_time_s = 0.0101;
+  EXPECT_EQ(r.brief(),
+            "converged in 9 iterations (1 attempt), residual 2.5e-11, 180 evaluations, 10.1 ms");
+  r.converged = false;
+  r.status = SolveStatus::infeasible;
+  r.iterations = 63;
+  r.attempts = 3;
+  r.scaled_residual = 2.14;
+  EXPECT_EQ(r.brief(),
+            "infeasible after 63 iterations (3 attempts), residual 2.1, 180 evaluations, 10.1 ms");
+  // A real trim: its own counts, on one line.
+  Trimmer trimmer(test::bo105());
+  const TrimResult hover = trimmer.solve(FlightCondition{}, model::WakeActivation::off());
+  ASSERT_TRUE(hover.converged) << hover.message;
+  const std::string line = hover.brief();
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  EXPECT_EQ(line.rfind("converged in " + std::to_string(hover.iterations) + " iterations (" +
+                           std::to_string(hover.attempts) + " attempt",
+                       0),
+            0u)
+      << line;
+  EXPECT_NE(line.find(", " + std::to_string(hover.evaluations) + " evaluations, "),
+            std::string::npos)
+      << line;
 }
 
 }  // namespace
