@@ -205,7 +205,8 @@ Evaluation evaluate_impl(const Aircraft& ac, const State& x, const Controls& u,
   const Vec3 v_B(x[sx::u], x[sx::v], x[sx::w]);
   const Mat3 R_BE = earth_to_body(phi, theta, psi);
 
-  const double rho = air_density(env, x);
+  const double rho = env.density_from_altitude ? isa_density(-x[sx::z], env.temperature_offset_k)
+                                               : env.density_kg_m3;
   ev.density = rho;
   const Vec3 wind_B = env.wind_in_body ? env.wind_B : Vec3(R_BE * env.wind_E);
   const Vec3 v_air_B = v_B - wind_B;  // velocity of the cg through the air

@@ -171,7 +171,7 @@ double isa_density(double altitude_m, double temperature_offset_k = 0.0) noexcep
 
 /// The density evaluate() uses at state x in `env` (Evaluation::density, kg/m^3): ISA at the
 /// altitude -z plus the temperature offset when env.density_from_altitude, else
-/// env.density_kg_m3.
+/// env.density_kg_m3 (the expression evaluate() computes; a test holds them equal bit for bit).
 double air_density(const Environment& env, const State& x) noexcept;
 
 /// Rotation earth (NED) -> body for Euler angles (Z-Y-X: psi, theta, phi).
