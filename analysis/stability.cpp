@@ -150,14 +150,15 @@ double response_energy(const linearize::LinearModel& full_model, int input,
   return trapezoid_energy(sim.y.col(0), options.dt_s);
 }
 
-StabilityCell stability_cell(const OperatingPoint& off, const OperatingPoint& on,
+StabilityCell stability_cell(const LinearizedPoint& off, const LinearizedPoint& on,
                              const std::string& configuration, const ActivationLocus* locus,
                              const StabilityOptions& options) {
   StabilityCell cell;
   cell.configuration = configuration;
   if (!off.trim.converged || !on.trim.converged || on.modes.modes.empty()) {
     cell.message = !off.trim.converged ? "wake-off trim not converged"
-                                       : "wake-on trim not converged (" + on.trim.status + ")";
+                                       : "wake-on trim not converged (" +
+                                             std::string(trim::to_string(on.trim.status)) + ")";
     return cell;
   }
   cell.valid = true;

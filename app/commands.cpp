@@ -171,12 +171,17 @@ int run_trim(const std::string& case_path, const std::string& speeds_text,
     rows.push_back({&records[i], config, climb_deg, betas[i], turn_rate_deg_s, altitude_m});
     json_points.push_back(
         {&r, speeds[i], config, climb_deg, betas[i], turn_rate_deg_s, altitude_m});
+    if (verbose)
+      std::cerr << "trim " << speeds[i] << " kt"
+                << (sideslips.size() > 1 ? ", sideslip " + model::format_value(betas[i]) + " deg"
+                                         : std::string())
+                << ": " << r.brief() << "\n";
     if (!r.converged) {
       ++failed;
       std::cerr << "trim failed at " << speeds[i] << " kt"
                 << (sideslips.size() > 1 ? ", sideslip " + model::format_value(betas[i]) + " deg"
                                          : std::string())
-                << " (" << r.status << "): " << r.message << "\n";
+                << " (" << trim::to_string(r.status) << "): " << r.message << "\n";
     }
   }
   const std::string csv = reports::trim_csv(rows);
@@ -208,8 +213,8 @@ int run_wake(const std::string& case_path, const std::string& point_path,
     const trim::TrimResult r =
         trim_for_linearization(ac, speed_kt, activation, false, continuation);
     if (!r.converged) {
-      std::cerr << "trim failed at " << speed_kt << " kt (" << r.status << "): " << r.message
-                << "\n";
+      std::cerr << "trim failed at " << speed_kt << " kt (" << trim::to_string(r.status)
+                << "): " << r.message << "\n";
       return 1;
     }
     x = r.x;
@@ -366,7 +371,8 @@ void register_commands(CLI::App& app, Handlers& handlers) {
                     "Heading rate of a steady turn (deg/s, right positive)");
     cmd->add_option("--altitude-m", a->altitude, kAltitudeHelp);
     cmd->add_option("--out", a->out, "Output folder (default: CSV on stdout)");
-    cmd->add_flag("--verbose", a->verbose, "Print the Ipopt iteration log on stderr");
+    cmd->add_flag("--verbose", a->verbose,
+                  "Print the Ipopt iteration log and a one-line summary per point on stderr");
     cmd->callback([&handlers, a] {
       handlers.selected = [a] {
         return run_trim(a->path, a->speeds, a->wake, a->climb, a->sideslip, a->turn_rate,

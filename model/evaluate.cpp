@@ -18,6 +18,11 @@ double isa_density(double altitude_m, double temperature_offset_k) noexcept {
   return p / (R * (T_std + temperature_offset_k));
 }
 
+double air_density(const Environment& env, const State& x) noexcept {
+  return env.density_from_altitude ? isa_density(-x[sx::z], env.temperature_offset_k)
+                                   : env.density_kg_m3;
+}
+
 Mat3 earth_to_body(double phi, double theta, double psi) noexcept {
   const double cf = std::cos(phi), sf = std::sin(phi);
   const double ct = std::cos(theta), st = std::sin(theta);
