@@ -206,8 +206,7 @@ FlightState flight_state(const State& x, const Environment& env) noexcept {
   s.omega_B = Vec3(x[sx::p], x[sx::q], x[sx::r]);
   s.v_B = Vec3(x[sx::u], x[sx::v], x[sx::w]);
   s.R_BE = earth_to_body(x[sx::phi], x[sx::theta], x[sx::psi]);
-  s.rho = env.density_from_altitude ? isa_density(-x[sx::z], env.temperature_offset_k)
-                                    : env.density_kg_m3;
+  s.rho = air_density(env, x);
   const Vec3 wind_B = env.wind_in_body ? env.wind_B : Vec3(s.R_BE * env.wind_E);
   s.v_air_B = s.v_B - wind_B;
   return s;

@@ -31,7 +31,7 @@ from . import _core
 __all__ = [
     "CaseError", "Case", "load_case", "load_case_text", "trim", "trim_sweep", "write_trim",
     "trim_files", "linearize", "evaluate", "modes", "frequency_response", "doublet", "chirp",
-    "study", "TrimPoint", "Linearization", "LinearModel", "STATE_NAMES", "STATE_UNITS",
+    "study", "hq_levels", "TrimPoint", "Linearization", "LinearModel", "STATE_NAMES", "STATE_UNITS",
     "CONTROL_NAMES", "CONTROL_UNITS", "WAKE_TARGETS", "CONFIG_NAMES",
 ]
 
@@ -521,8 +521,62 @@ def chirp(linearization, input="lon", amplitude_deg=0.5, omega_start_rad_s=0.5,
                        float(dt_s), float(duration_s), bool(nonlinear))
 
 
-# hq_levels(...): the handling-qualities levels from user-supplied ADS-33 boundary polygons
-# (issue 23, deliverable 4) are bound here when that part lands; it is not provided yet.
+# --------------------------------------------------------------------------------------------
+# Handling-qualities Levels from boundary charts the user supplies (docs/handling_qualities.md).
+
+def hq_levels(boundaries, points):
+    """Levels of measured points on the user's boundary charts: what ``study --hq-boundaries``
+    writes in handling_qualities.csv's ``level`` column. heliwake ships no Level boundaries
+    (the ADS-33E-PRF charts are not in a public source it can cite).
+
+    ``boundaries``: a boundaries file (path) or the same document as a dict (format
+    "heliwake-hq-boundaries", schema docs/hq_boundaries.schema.json); a bad one raises
+    CaseError with every violation. ``points``: a list of dicts, each either a bandwidth point
+    ``{"axis": "pitch"|"roll"|"heading", "task_class": ..., "speed_kt": ...,
+    "omega_bw_rad_s": ..., "phase_delay_s": ...}`` or a mid-term mode ``{"mode": "phugoid"|
+    "short_period"|"dutch_roll"|"coupled_oscillation", "task_class": ..., "speed_kt": ...,
+    "damping": ..., "wn_rad_s": ...}``. Returns one dict per point: ``{"chart": name or None,
+    "level": 1, 2, 3 or None}`` (None: no chart applies, a NaN coordinate, or outside every
+    polygon of a chart without ``outside_level``)."""
+    if isinstance(boundaries, dict):
+        path, text, name = "", json.dumps(boundaries), "<boundaries dict>"
+    elif isinstance(boundaries, (str, os.PathLike)):
+        path, text, name = os.fspath(boundaries), "", ""
+        if not path:
+            raise ValueError("boundaries: an empty path")
+    else:
+        raise ValueError(f"boundaries: {boundaries!r} is not a path or a dict")
+    if isinstance(points, dict) or not isinstance(points, (list, tuple)):
+        raise ValueError("points: a list of point dicts is needed")
+    rows = []
+    for i, p in enumerate(points):
+        where = f"points[{i}]"
+        if not isinstance(p, dict):
+            raise ValueError(f"{where}: {p!r} is not a dict")
+        if ("axis" in p) == ("mode" in p):
+            raise ValueError(f"{where}: give either 'axis' (bandwidth) or 'mode' (mid-term)")
+        if "axis" in p:
+            plane, subject, keys = "omega_bw_rad_s/phase_delay_s", p["axis"], (
+                "omega_bw_rad_s", "phase_delay_s")
+        else:
+            plane, subject, keys = "damping/wn_rad_s", p["mode"], ("damping", "wn_rad_s")
+        allowed = {"axis", "mode", "task_class", "speed_kt", *keys}
+        unknown = sorted(set(p) - allowed)
+        if unknown:
+            raise ValueError(f"{where}: unknown key {unknown[0]!r} (expected {sorted(allowed)})")
+        for k in ("task_class", "speed_kt", *keys):
+            if k not in p:
+                raise ValueError(f"{where}.{k}: missing")
+        if not isinstance(subject, str) or not isinstance(p["task_class"], str):
+            raise ValueError(f"{where}: axis, mode and task_class are strings")
+        vals = []
+        for k in ("speed_kt", *keys):
+            v = p[k]
+            if isinstance(v, bool) or not isinstance(v, numbers.Real):
+                raise ValueError(f"{where}.{k}: {v!r} is not a number")
+            vals.append(float(v))
+        rows.append((plane, subject, p["task_class"], vals[0], vals[1], vals[2]))
+    return [{"chart": c, "level": lv} for c, lv in _core.hq_levels(path, text, name, rows)]
 
 
 # --------------------------------------------------------------------------------------------
@@ -530,11 +584,13 @@ def chirp(linearization, input="lon", amplitude_deg=0.5, omega_start_rad_s=0.5,
 
 def study(case, out_dir, speeds="0:140:10", configs="off,ht,vf,tr,tb,cw,all", jobs=1,
           bode_points=121, climb_deg=0.0, sideslip_deg=0.0, turn_rate_deg_s=0.0, altitude_m=0.0,
-          interference=None, transport_delay=None, quiet=True, figures=True):
+          interference=None, transport_delay=None, quiet=True, figures=True,
+          hq_boundaries=None):
     """``heliwake study CASE --out OUT_DIR ...``: the same folder, byte for byte (timing.json
     apart). ``speeds`` a list of kt or "A:B:STEP"; ``configs`` a list or comma text of
     off, ht, vf, tr, tb, cw, all; ``jobs`` worker processes (forked; 1: in this process);
-    ``quiet`` no progress on stderr; ``figures`` False as --no-figures.
+    ``quiet`` no progress on stderr; ``figures`` False as --no-figures; ``hq_boundaries`` a
+    boundaries file as --hq-boundaries (Level columns and charts, docs/handling_qualities.md).
 
     Ctrl-C (SIGINT) or SIGTERM stops the workers and raises KeyboardInterrupt; the files
     already written are complete and no ``*.partial`` file is left. Returns a dict (out_dir,
@@ -567,6 +623,10 @@ def study(case, out_dir, speeds="0:140:10", configs="off,ht,vf,tr,tb,cw,all", jo
     o.transport_delay = transport_delay or ""
     o.quiet = bool(quiet)
     o.figures = bool(figures)
+    if hq_boundaries is not None:
+        if not isinstance(hq_boundaries, (str, os.PathLike)) or not os.fspath(hq_boundaries):
+            raise ValueError(f"hq_boundaries: {hq_boundaries!r} is not a file path")
+        o.hq_boundaries = os.fspath(hq_boundaries)
     out = os.fspath(out_dir)
     if not out:
         raise ValueError("out_dir: an output folder is needed")

@@ -28,6 +28,7 @@
 #include "analysis/chirp.hpp"
 #include "analysis/frequency_response.hpp"
 #include "analysis/helicopter_analysis.hpp"
+#include "analysis/hq_levels.hpp"
 #include "analysis/modes.hpp"
 #include "analysis/tracking.hpp"
 #include "app/cli_util.hpp"
@@ -235,7 +236,8 @@ std::pair<std::string, std::string> trim_files(
 Linearization linearize_point(const std::shared_ptr<TrimPoint>& t, const std::string& method,
                               const std::string& amplitudes_path) {
   if (!t->result.converged)
-    throw std::invalid_argument("trim_point: the trim did not converge (" + t->result.status +
+    throw std::invalid_argument("trim_point: the trim did not converge (" +
+                                std::string(trim::to_string(t->result.status)) +
                                 "): " + t->result.message);
   auto lin = std::make_shared<linearize::HelicopterLinearization>();
   {
@@ -515,6 +517,7 @@ struct StudyOptions {
   int jobs = 1, bode_points = 121;
   double climb_deg = 0, sideslip_deg = 0, turn_rate_deg_s = 0, altitude_m = 0;
   std::string interference, transport_delay;
+  std::string hq_boundaries;  ///< --hq-boundaries FILE.json ("": none)
   bool quiet = true, figures = true;
 };
 
@@ -533,6 +536,7 @@ py::dict study(const std::string& case_path, const std::string& out_dir, const S
   r.settings.interference = a.interference;
   r.settings.transport_delay = a.transport_delay;
   r.jobs = a.jobs;
+  r.hq_boundaries = a.hq_boundaries;
   r.quiet = a.quiet;
   r.figures = a.figures;
   reports::StudyOutcome outcome;
@@ -570,6 +574,43 @@ py::dict study(const std::string& case_path, const std::string& out_dir, const S
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Handling-qualities Levels from user-supplied boundary charts (analysis/hq_levels.hpp).
+
+/// (chart name or None, level or None) per point; points are (plane, subject, task_class,
+/// speed_kt, x, y) tuples already checked by the Python layer.
+py::list hq_levels(
+    const std::string& path, const std::string& json_text, const std::string& name,
+    const std::vector<std::tuple<std::string, std::string, std::string, double, double, double>>&
+        points) {
+  const analysis::HqBoundaries b = path.empty() ? analysis::hq_boundaries_from_json(
+                                                      model::parse_json_text(json_text, name), name)
+                                                : analysis::load_hq_boundaries(path);
+  std::vector<analysis::HqPoint> pts;
+  pts.reserve(points.size());
+  for (const auto& [plane, subject, task_class, speed_kt, x, y] : points) {
+    analysis::HqPoint p;
+    p.plane = plane == analysis::kHqMidTermPlane ? analysis::HqPlane::kMidTerm
+                                                 : analysis::HqPlane::kBandwidth;
+    p.subject = subject;
+    p.task_class = task_class;
+    p.speed_kt = speed_kt;
+    p.x = x;
+    p.y = y;
+    pts.push_back(std::move(p));
+  }
+  const std::vector<analysis::HqLevel> levels = analysis::hq_levels(b, pts);
+  py::list out;
+  for (const analysis::HqLevel& l : levels) {
+    const py::object chart =
+        l.chart < 0 ? py::object(py::none())
+                    : py::object(py::str(b.charts[static_cast<std::size_t>(l.chart)].name));
+    const py::object level = l.level == 0 ? py::object(py::none()) : py::object(py::int_(l.level));
+    out.append(py::make_tuple(chart, level));
+  }
+  return out;
+}
 
 }  // namespace heliwake::python
 
@@ -644,7 +685,10 @@ PYBIND11_MODULE(_core, m) {
 
   py::class_<hp::TrimPoint, std::shared_ptr<hp::TrimPoint>>(m, "TrimPoint")
       .def_property_readonly("converged", [](const hp::TrimPoint& p) { return p.result.converged; })
-      .def_property_readonly("status", [](const hp::TrimPoint& p) { return p.result.status; })
+      .def_property_readonly("status",
+                             [](const hp::TrimPoint& p) {
+                               return std::string(heliwake::trim::to_string(p.result.status));
+                             })
       .def_property_readonly("message", [](const hp::TrimPoint& p) { return p.result.message; })
       .def_property_readonly("iterations",
                              [](const hp::TrimPoint& p) { return p.result.iterations; })
@@ -798,7 +842,9 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("altitude_m", &hp::StudyOptions::altitude_m)
       .def_readwrite("interference", &hp::StudyOptions::interference)
       .def_readwrite("transport_delay", &hp::StudyOptions::transport_delay)
+      .def_readwrite("hq_boundaries", &hp::StudyOptions::hq_boundaries)
       .def_readwrite("quiet", &hp::StudyOptions::quiet)
       .def_readwrite("figures", &hp::StudyOptions::figures);
   m.def("study", &hp::study);
+  m.def("hq_levels", &hp::hq_levels);
 }

@@ -16,8 +16,10 @@ from conftest import ROOT
 
 
 def pypi_reachable(pip, tmp):
-    r = subprocess.run([pip, "download", "--no-deps", "--quiet", "--dest", str(tmp),
-                        "scikit-build-core"],
+    # One attempt with a 10 s connection timeout: pip's default five retries with back-off
+    # spent 15-25 s of every test run on a machine without PyPI.
+    r = subprocess.run([pip, "download", "--no-deps", "--quiet", "--retries", "0",
+                        "--timeout", "10", "--dest", str(tmp), "scikit-build-core"],
                        capture_output=True, text=True, timeout=120)
     return r.returncode == 0, (r.stderr.strip().splitlines() or ["no output"])[-1]
 
