@@ -725,6 +725,9 @@ std::vector<std::string> parse_configs(const std::string& text) {
     any = true;
   }
   if (!any) throw std::invalid_argument("--configs: no configuration given");
+  // getline yields no field after a trailing comma: "off," names an empty configuration too.
+  if (text.back() == ',')
+    throw std::invalid_argument("--configs: '' is not one of off, ht, vf, tr, tb, cw, all");
   std::vector<std::string> out;
   for (std::size_t k = 0; k < kConfigNames.size(); ++k)
     if (chosen[k]) out.emplace_back(kConfigNames[k]);

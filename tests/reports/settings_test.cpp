@@ -47,6 +47,10 @@ TEST(StudySettings, ConfigurationsAreParsedIntoCanonicalOrder) {
             "--configs: 'xx' is not one of off, ht, vf, tr, tb, cw, all");
   EXPECT_EQ(error_of([] { parse_configs("off,,ht"); }),
             "--configs: '' is not one of off, ht, vf, tr, tb, cw, all");
+  EXPECT_EQ(error_of([] { parse_configs("off,"); }),  // a trailing comma: an empty entry too
+            "--configs: '' is not one of off, ht, vf, tr, tb, cw, all");
+  EXPECT_EQ(error_of([] { parse_configs(","); }),
+            "--configs: '' is not one of off, ht, vf, tr, tb, cw, all");
   EXPECT_EQ(error_of([] { parse_configs("OFF"); }),
             "--configs: 'OFF' is not one of off, ht, vf, tr, tb, cw, all");
   EXPECT_EQ(error_of([] { parse_configs("off,ht,off"); }), "--configs: 'off' is given twice");
