@@ -18,6 +18,7 @@
 #include "model/case_loader.hpp"
 #include "model/json_reader.hpp"
 #include "reports/format.hpp"
+#include "trim/continuation.hpp"
 
 namespace heliwake::app {
 
@@ -65,8 +66,8 @@ bool trim_and_linearize(const std::string& case_path, double speed_kt, double al
   const trim::FlightCondition condition = flight_condition_option(0.0, 0.0, 0.0, altitude_m);
   point.aircraft = model::load_case(case_path);
   std::vector<double> continuation;
-  point.trim = trim_for_linearization(point.aircraft, speed_kt, activation, verbose, continuation,
-                                      condition);
+  point.trim = trim::trim_by_continuation(point.aircraft, speed_kt, activation, verbose,
+                                          continuation, condition);
   if (!point.trim.converged) {
     std::cerr << "trim failed at " << speed_kt << " kt (" << trim::to_string(point.trim.status)
               << "): " << point.trim.message << "; nothing written\n";

@@ -6,8 +6,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <numbers>
 #include <optional>
 #include <sstream>
 
@@ -19,7 +17,9 @@
 #include "model/evaluate.hpp"
 #include "model/json_reader.hpp"
 #include "model/point_loader.hpp"
+#include "reports/point_documents.hpp"
 #include "reports/writers.hpp"
+#include "trim/continuation.hpp"
 #include "trim/trim.hpp"
 
 namespace heliwake::app {
@@ -52,8 +52,6 @@ int run_check(const std::string& case_path) {
   return 0;
 }
 
-nlohmann::json vec(const model::Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
-
 int run_eval(const std::string& case_path, const std::string& point_path,
              const model::PointSelector& select) {
   const Aircraft ac = model::load_case(case_path);
@@ -61,67 +59,11 @@ int run_eval(const std::string& case_path, const std::string& point_path,
   model::EvaluationDetail detail;
   const model::Evaluation ev =
       model::evaluate_detail(ac, pt.x, pt.u, pt.environment, pt.activation, detail);
-  nlohmann::ordered_json out;
+  reports::Json out;
   out["case"] = case_path;
   out["point"] = point_path;
-  auto& xd = out["state_derivative"];
-  for (int i = 0; i < model::kStateCount; ++i) {
-    const auto& info = model::kStateTable[static_cast<std::size_t>(i)];
-    xd[std::string(info.name) + "_dot"] = ev.x_dot[i];
-  }
-  auto& comps = out["components"];
-  for (int c = 0; c < model::kComponentCount; ++c) {
-    const auto& r = ev.components[static_cast<std::size_t>(c)];
-    comps[model::kComponentNames[static_cast<std::size_t>(c)]] = {
-        {"force_n", vec(r.loads.force_B)},
-        {"moment_n_m", vec(r.loads.moment_B)},
-        {"factor", r.factor},
-        {"induced_velocity_m_s", vec(r.induced_B)}};
-  }
-  out["gravity_force_n"] = vec(ev.gravity.force_B);
-  out["total_force_n"] = vec(ev.total.force_B);
-  out["total_moment_n_m"] = vec(ev.total.moment_B);
-  auto rotor = [](const model::RotorSummary& s) {
-    return nlohmann::ordered_json{{"thrust_n", s.thrust_n},
-                                  {"torque_n_m", s.torque_nm},
-                                  {"power_w", s.power_w},
-                                  {"ct", s.ct},
-                                  {"mu", s.mu},
-                                  {"mu_z", s.mu_z},
-                                  {"skew_deg", s.skew_rad * 180.0 / std::numbers::pi},
-                                  {"tpp_normal_body", vec(s.tpp_normal_B)}};
-  };
-  out["main_rotor"] = rotor(ev.main_rotor);
-  out["tail_rotor"] = rotor(ev.tail_rotor);
-  out["total_power_w"] = ev.total_power_w;
-  out["inflow"] = {
-      {"lambda0", pt.x[model::sx::lambda0]},   {"lambda1c", pt.x[model::sx::lambda1c]},
-      {"lambda1s", pt.x[model::sx::lambda1s]}, {"lambda0_tr", pt.x[model::sx::lambda0_tr]},
-      {"v_total", ev.main_rotor.v_total},      {"v_mass", ev.main_rotor.v_mass}};
-  out["density_kg_m3"] = ev.density;
-  // Wake geometry (TPP axes: x aft, y right, z up) and the geometric factors of every target,
-  // whatever the activation (the loads above use the activation).
-  auto& wake = out["wake"];
-  auto& stations = wake["stations"];
-  stations = nlohmann::ordered_json::array();
-  for (int i = 0; i < detail.wake.count; ++i) {
-    const auto& st = detail.wake.stations[static_cast<std::size_t>(i)];
-    stations.push_back({{"depth_m", st.depth},
-                        {"x_mid_m", st.x_mid},
-                        {"y_mid_m", st.y_mid},
-                        {"radius_m", st.radius},
-                        {"vi_m_s", st.v_i},
-                        {"chi_deg", st.chi * kRad2Deg}});
-  }
-  for (int k = 0; k < model::kWakeTargetCount; ++k) {
-    const auto ks = static_cast<std::size_t>(k);
-    wake["targets"][model::kWakeTargetNames[ks]] = {
-        {"factor", detail.factor[ks]},
-        {"activation", pt.activation.a[ks]},
-        {"triangles", detail.triangles[ks].size()},
-        {"induced_velocity_m_s", vec(detail.induced_B[ks])}};
-  }
-  std::cout << out.dump(2) << "\n";
+  out.update(reports::evaluation_record(pt.x, pt.activation, ev, detail));
+  std::cout << reports::dump_json(out);
   return 0;
 }
 
@@ -211,7 +153,7 @@ int run_wake(const std::string& case_path, const std::string& point_path,
   if (have_speed) {
     std::vector<double> continuation;
     const trim::TrimResult r =
-        trim_for_linearization(ac, speed_kt, activation, false, continuation);
+        trim::trim_by_continuation(ac, speed_kt, activation, false, continuation);
     if (!r.converged) {
       std::cerr << "trim failed at " << speed_kt << " kt (" << trim::to_string(r.status)
                 << "): " << r.message << "\n";

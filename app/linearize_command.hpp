@@ -4,13 +4,9 @@
 // (docs/linearization.md).
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
 
 #include "app/commands.hpp"
-#include "linearize/helicopter.hpp"
-#include "trim/trim.hpp"
 
 namespace heliwake::app {
 
@@ -27,23 +23,6 @@ struct LinearizeArgs {
   double altitude_m = 0.0;                                            ///< ISA pressure altitude
   bool verbose = false;
 };
-
-/// Trim at `speed_kt` in the flight condition `base` (its angles and turn rate; level straight
-/// flight by default): continuation from hover in 10 kt steps (0, 10, ..., speed), each point
-/// starting from the last converged one; if the target still fails, one direct solve from the
-/// momentum-theory guess. `continuation_kt` receives the speeds trimmed on the way.
-trim::TrimResult trim_for_linearization(const model::Aircraft& aircraft, double speed_kt,
-                                        const model::WakeActivation& activation, bool verbose,
-                                        std::vector<double>& continuation_kt,
-                                        const trim::FlightCondition& base = {});
-
-/// The output document (deterministic: no timings; numbers in nlohmann's round-trip format,
-/// non-finite diagnostics as the strings "inf"/"-inf"/"nan").
-nlohmann::ordered_json linearization_json(const LinearizeArgs& args,
-                                          const model::Aircraft& aircraft,
-                                          const trim::TrimResult& trim,
-                                          const std::vector<double>& continuation_kt,
-                                          const linearize::HelicopterLinearization& lin);
 
 /// Runs the command: 0 written, 1 trim failed (message on stderr, nothing written). Throws
 /// std::invalid_argument or model::InputError for bad input (exit code 2 in main).

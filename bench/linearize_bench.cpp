@@ -29,6 +29,7 @@
 #include "linearize/helicopter.hpp"
 #include "linearize/linear_model.hpp"
 #include "model/case_loader.hpp"
+#include "reports/linear_record.hpp"
 #include "trim/trim.hpp"
 
 namespace {
@@ -107,8 +108,9 @@ BENCHMARK_CAPTURE(BM_AutoAmplitudes, 40kt_wake_all, true)->Unit(benchmark::kMill
 nlohmann::ordered_json eigenvalues_of(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot be read");
-  const nlohmann::json doc = nlohmann::json::parse(in);
-  const linearize::LinearModel m = linearize::from_json(doc.at("reduced_model"));
+  const reports::Json doc = reports::Json::parse(in);
+  const linearize::LinearModel m =
+      reports::linear_model_from_record(doc.at("reduced_model"), path + ": reduced_model");
   const analysis::ModalAnalysis ma = analysis::analyze_modes(m.A, m.states.names());
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (const analysis::Mode& mode : ma.modes) {

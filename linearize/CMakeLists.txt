@@ -1,1 +1,1 @@
-heliwake_add_module(linearize PUBLIC heliwake_trim Eigen3::Eigen nlohmann_json::nlohmann_json)
+heliwake_add_module(linearize PUBLIC heliwake_trim Eigen3::Eigen)

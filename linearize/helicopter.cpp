@@ -4,11 +4,9 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <stdexcept>
-#include <string_view>
 
-#include "model/json_reader.hpp"
+#include "model/number_text.hpp"
 
 namespace heliwake::linearize {
 
@@ -18,75 +16,12 @@ using model::VariableInfo;
 using model::VariableKind;
 namespace sx = model::sx;
 
-constexpr double kDeg = KindAmplitudes::kDeg;
-
-/// One kind of variable as it appears in an amplitudes file.
-struct KindSpec {
-  VariableKind kind;
-  const char* key;     ///< file key, with the file unit
-  double to_si;        ///< file unit -> SI factor
-  double max_in_file;  ///< largest accepted value, file units (catches unit slips)
-};
-constexpr std::array<KindSpec, 8> kKinds{{
-    {VariableKind::angle, "angle_deg", kDeg, 30.0},
-    {VariableKind::rate, "rate_deg_s", kDeg, 100.0},
-    {VariableKind::velocity, "velocity_m_s", 1.0, 20.0},
-    {VariableKind::position, "position_m", 1.0, 1000.0},
-    {VariableKind::flap, "flap_deg", kDeg, 10.0},
-    {VariableKind::flap_rate, "flap_rate_deg_s", kDeg, 500.0},
-    {VariableKind::inflow, "inflow", 1.0, 0.05},
-    {VariableKind::control, "control_deg", kDeg, 5.0},
-}};
-
-const KindSpec& spec_of(VariableKind kind) {
-  for (const KindSpec& k : kKinds)
-    if (k.kind == kind) return k;
-  throw std::logic_error("linearize: variable kind missing from the amplitude table");
-}
-
-/// File-unit suffix and SI factor of an internal unit.
-struct FileUnit {
-  const char* suffix;
-  double to_si;
-};
-FileUnit file_unit(std::string_view unit) {
-  if (unit == "rad") return {"_deg", kDeg};
-  if (unit == "rad/s") return {"_deg_s", kDeg};
-  if (unit == "m/s") return {"_m_s", 1.0};
-  if (unit == "m") return {"_m", 1.0};
-  if (unit == "-") return {"", 1.0};
-  throw std::logic_error("linearize: no file unit for internal unit '" + std::string(unit) + "'");
-}
-
 /// Every state and control of the model tables, states first.
 std::vector<VariableInfo> all_variables() {
   std::vector<VariableInfo> v(model::kStateTable.begin(), model::kStateTable.end());
   v.insert(v.end(), model::kControlTable.begin(), model::kControlTable.end());
   return v;
 }
-
-std::string join_keys(const std::vector<std::string>& keys) {
-  std::string s;
-  for (std::size_t i = 0; i < keys.size(); ++i) s += (i ? ", " : "") + keys[i];
-  return s;
-}
-
-/// Rule for an unknown variable key: name the intended key when the name is recognisable.
-std::string unknown_variable_rule(const std::string& key) {
-  std::optional<VariableInfo> best;
-  for (const VariableInfo& info : all_variables()) {
-    const std::string name(info.name);
-    const bool match = key == name || key.rfind(name + "_", 0) == 0;
-    if (match && (!best || name.size() > best->name.size())) best = info;
-  }
-  if (best)
-    return "unknown key: wrong or missing unit, the amplitude of " + std::string(best->name) +
-           " is given as \"" + amplitude_key(*best) + "\"";
-  return "unknown key: expected <state or control name>_<unit> such as u_m_s, p_deg_s, "
-         "theta_deg, beta1c_dot_deg_s, lambda0, theta0_deg";
-}
-
-model::JsonReader::Range up_to(double max_in_file) { return {0.0, max_in_file, true, false}; }
 
 /// `m` with its states in the order `order` (A rows and columns, B rows, C columns, metadata);
 /// the outputs are unchanged.
@@ -144,87 +79,6 @@ Amplitudes Amplitudes::from_kinds(const KindAmplitudes& kinds) {
   for (int k = 0; k < model::kControlCount; ++k)
     a.controls[k] = kinds.of(model::kControlTable[static_cast<std::size_t>(k)].kind);
   return a;
-}
-
-std::string kind_key(VariableKind kind) { return spec_of(kind).key; }
-
-std::string amplitude_key(const VariableInfo& info) {
-  return std::string(info.name) + file_unit(info.unit).suffix;
-}
-
-Amplitudes amplitudes_from_json(const nlohmann::json& doc, const std::string& file) {
-  std::vector<std::string> errors;
-  Amplitudes out;
-  {
-    model::JsonReader reader(file, errors);
-    model::JsonReader::Object root = reader.root(doc);
-    for (const std::string& key : root.keys())
-      if (key != "kinds" && key != "variables")
-        reader.error(root.path(key), "", "unknown key: expected \"kinds\" and/or \"variables\"");
-
-    // Kind values first: they are the base of every variable of that kind.
-    KindAmplitudes kinds;
-    {
-      model::JsonReader::Object obj = root.object("kinds", /*optional=*/true);
-      std::vector<std::string> known;
-      for (const KindSpec& k : kKinds) known.emplace_back(k.key);
-      for (const std::string& key : obj.keys()) {
-        const auto it = std::find_if(kKinds.begin(), kKinds.end(),
-                                     [&](const KindSpec& k) { return key == k.key; });
-        if (it == kKinds.end()) {
-          reader.error(obj.path(key), "", "unknown key: expected one of " + join_keys(known));
-          continue;
-        }
-        kinds.of(it->kind) = obj.number(key, up_to(it->max_in_file)) * it->to_si;
-      }
-    }
-    out = Amplitudes::from_kinds(kinds);
-
-    // Then single variables.
-    {
-      model::JsonReader::Object obj = root.object("variables", /*optional=*/true);
-      const std::vector<VariableInfo> vars = all_variables();
-      for (const std::string& key : obj.keys()) {
-        const auto it = std::find_if(vars.begin(), vars.end(), [&](const VariableInfo& v) {
-          return key == amplitude_key(v);
-        });
-        if (it == vars.end()) {
-          reader.error(obj.path(key), "", unknown_variable_rule(key));
-          continue;
-        }
-        const KindSpec& k = spec_of(it->kind);
-        const double si = obj.number(key, up_to(k.max_in_file)) * file_unit(it->unit).to_si;
-        const auto index = static_cast<int>(it - vars.begin());
-        if (index < model::kStateCount)
-          out.state[index] = si;
-        else
-          out.controls[index - model::kStateCount] = si;
-      }
-    }
-  }
-  if (!errors.empty()) throw model::InputError(errors);
-  return out;
-}
-
-Amplitudes load_amplitudes(const std::string& path) {
-  return amplitudes_from_json(model::read_json_file(path), path);
-}
-
-nlohmann::ordered_json amplitudes_to_json(const Amplitudes& a) {
-  nlohmann::ordered_json kinds, variables;
-  for (const KindSpec& k : kKinds) kinds[k.key] = a.kinds.of(k.kind) / k.to_si;
-  for (int i = 0; i < model::kStateCount; ++i) {
-    const VariableInfo& info = model::kStateTable[static_cast<std::size_t>(i)];
-    variables[amplitude_key(info)] = a.state[i] / file_unit(info.unit).to_si;
-  }
-  for (int k = 0; k < model::kControlCount; ++k) {
-    const VariableInfo& info = model::kControlTable[static_cast<std::size_t>(k)];
-    variables[amplitude_key(info)] = a.controls[k] / file_unit(info.unit).to_si;
-  }
-  nlohmann::ordered_json j;
-  j["kinds"] = kinds;
-  j["variables"] = variables;
-  return j;
 }
 
 model::Environment frozen_environment(const model::OperatingPoint& point) {

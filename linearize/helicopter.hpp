@@ -22,7 +22,6 @@
 // input) needs the CVODE integrator of analysis/, a later layer, and is not provided here.
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -72,25 +71,6 @@ struct Amplitudes {
   /// Every variable at the amplitude of its kind.
   static Amplitudes from_kinds(const KindAmplitudes& kinds = {});
 };
-
-/// The key of a kind in an amplitudes file, with its unit: "angle_deg", "rate_deg_s",
-/// "velocity_m_s", "position_m", "flap_deg", "flap_rate_deg_s", "inflow", "control_deg".
-std::string kind_key(model::VariableKind kind);
-/// The key of a variable in an amplitudes file: its name with the file unit, angles in degrees:
-/// "u_m_s", "p_deg_s", "theta_deg", "x_m", "beta1c_dot_deg_s", "lambda0", "theta0_deg".
-std::string amplitude_key(const model::VariableInfo& info);
-
-/// Reads amplitude overrides:  {"kinds": {KIND_KEY: value, ...}, "variables": {VAR_KEY: value}}
-/// (both optional).  Precedence: variable > kind > built-in default.  Every value must be a finite
-/// number in (0, limit] with a per-kind limit that catches unit slips (angle 30 deg, rate
-/// 100 deg/s, velocity 20 m/s, position 1000 m, flap 10 deg, flap rate 500 deg/s, inflow 0.05,
-/// control 5 deg).  Unknown or duplicate keys are errors.  Throws model::InputError listing every
-/// violation as "<file>: <path> = <value>: <rule>".
-Amplitudes load_amplitudes(const std::string& path);
-/// The same from a parsed document; `file` names it in the messages.
-Amplitudes amplitudes_from_json(const nlohmann::json& doc, const std::string& file);
-/// {"kinds": {...}, "variables": {...all 26...}} in file units; readable by amplitudes_from_json.
-nlohmann::ordered_json amplitudes_to_json(const Amplitudes& amplitudes);
 
 struct LinearizationOptions {
   Method method = Method::region;

@@ -10,8 +10,6 @@ namespace heliwake::linearize {
 
 namespace {
 
-using nlohmann::json;
-
 void check_list(std::size_t size, Eigen::Index expected, const char* what) {
   if (size != 0 && size != static_cast<std::size_t>(expected)) {
     throw std::invalid_argument(std::string("LinearModel: ") + what + " has " +
@@ -26,101 +24,6 @@ void check_shape(const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols,
                                 std::to_string(m.rows()) + "x" + std::to_string(m.cols()) +
                                 ", expected " + std::to_string(rows) + "x" + std::to_string(cols));
   }
-}
-
-json number(double v) {
-  if (std::isfinite(v)) return v;
-  if (std::isnan(v)) return "nan";
-  return v > 0 ? "inf" : "-inf";
-}
-
-double read_number(const json& j) {
-  if (j.is_number()) return j.get<double>();
-  if (j.is_string()) {
-    const std::string s = j.get<std::string>();
-    if (s == "inf") return std::numeric_limits<double>::infinity();
-    if (s == "-inf") return -std::numeric_limits<double>::infinity();
-    if (s == "nan") return std::numeric_limits<double>::quiet_NaN();
-  }
-  throw std::invalid_argument(
-      "LinearModel JSON: expected a number or \"inf\"/\"-inf\"/\"nan\", got " + j.dump());
-}
-
-json vector_json(const Eigen::VectorXd& v) {
-  json a = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(number(v(i)));
-  return a;
-}
-
-Eigen::VectorXd read_vector(const json& j, const char* what) {
-  if (!j.is_array())
-    throw std::invalid_argument(std::string("LinearModel JSON: ") + what + " is not an array");
-  Eigen::VectorXd v(static_cast<Eigen::Index>(j.size()));
-  for (std::size_t i = 0; i < j.size(); ++i) v(static_cast<Eigen::Index>(i)) = read_number(j[i]);
-  return v;
-}
-
-json matrix_json(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index k = 0; k < m.cols(); ++k) row.push_back(number(m(i, k)));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-Eigen::MatrixXd read_matrix(const json& j, Eigen::Index rows, Eigen::Index cols, const char* what) {
-  if (!j.is_array() || j.size() != static_cast<std::size_t>(rows)) {
-    throw std::invalid_argument(std::string("LinearModel JSON: ") + what + " must be an array of " +
-                                std::to_string(rows) + " rows");
-  }
-  Eigen::MatrixXd m(rows, cols);
-  for (Eigen::Index i = 0; i < rows; ++i) {
-    const json& row = j[static_cast<std::size_t>(i)];
-    if (!row.is_array() || row.size() != static_cast<std::size_t>(cols)) {
-      throw std::invalid_argument(std::string("LinearModel JSON: ") + what + " row " +
-                                  std::to_string(i) + " must have " + std::to_string(cols) +
-                                  " entries");
-    }
-    for (Eigen::Index k = 0; k < cols; ++k) m(i, k) = read_number(row[static_cast<std::size_t>(k)]);
-  }
-  return m;
-}
-
-json fits_json(const std::vector<ColumnFit>& fits) {
-  json a = json::array();
-  for (const ColumnFit& f : fits) {
-    a.push_back({{"amplitude", number(f.amplitude)},
-                 {"nonlinearity_index", number(f.nonlinearity_index)},
-                 {"slope_spread", number(f.slope_spread)}});
-  }
-  return a;
-}
-
-std::vector<ColumnFit> read_fits(const json& j, const char* what) {
-  if (!j.is_array())
-    throw std::invalid_argument(std::string("LinearModel JSON: ") + what + " is not an array");
-  std::vector<ColumnFit> fits;
-  fits.reserve(j.size());
-  for (const json& e : j) {
-    ColumnFit f;
-    f.amplitude = read_number(e.at("amplitude"));
-    f.nonlinearity_index = read_number(e.at("nonlinearity_index"));
-    f.slope_spread = read_number(e.at("slope_spread"));
-    fits.push_back(f);
-  }
-  return fits;
-}
-
-/// The layout of "<prefix>_names" and "<prefix>_units", each empty or of `n` entries.
-Layout read_layout(const json& j, const std::string& prefix, Eigen::Index n, bool controls) {
-  const std::string names_key = prefix + "_names", units_key = prefix + "_units";
-  const auto names = j.at(names_key).get<std::vector<std::string>>();
-  const auto units = j.at(units_key).get<std::vector<std::string>>();
-  check_list(names.size(), n, names_key.c_str());
-  check_list(units.size(), n, units_key.c_str());
-  return Layout::from_names(names, units, controls, "LinearModel JSON");
 }
 
 }  // namespace
@@ -169,62 +72,6 @@ LinearModel make_linear_model(const PerturbResult& r, Layout states, Layout inpu
   validate(m);
   return m;
 }
-
-nlohmann::json to_json(const LinearModel& m) {
-  validate(m);
-  json j;
-  j["dimensions"] = {
-      {"states", m.state_count()}, {"inputs", m.input_count()}, {"outputs", m.output_count()}};
-  j["method"] = m.method;
-  j["ladder_nodes"] = m.ladder_nodes;
-  j["state_names"] = m.states.names();
-  j["state_units"] = m.states.units();
-  j["input_names"] = m.inputs.names();
-  j["input_units"] = m.inputs.units();
-  j["output_names"] = m.outputs.names();
-  j["output_units"] = m.outputs.units();
-  j["x0"] = vector_json(m.x0);
-  j["u0"] = vector_json(m.u0);
-  j["A"] = matrix_json(m.A);
-  j["B"] = matrix_json(m.B);
-  j["C"] = matrix_json(m.C);
-  j["D"] = matrix_json(m.D);
-  j["state_amplitudes"] = vector_json(m.state_amplitudes);
-  j["input_amplitudes"] = vector_json(m.input_amplitudes);
-  j["state_fits"] = fits_json(m.state_fits);
-  j["input_fits"] = fits_json(m.input_fits);
-  return j;
-}
-
-LinearModel from_json(const nlohmann::json& j) {
-  const json& dims = j.at("dimensions");
-  const auto nx = dims.at("states").get<Eigen::Index>();
-  const auto nu = dims.at("inputs").get<Eigen::Index>();
-  const auto ny = dims.at("outputs").get<Eigen::Index>();
-  if (nx < 0 || nu < 0 || ny < 0)
-    throw std::invalid_argument("LinearModel JSON: negative dimension");
-  LinearModel m;
-  m.method = j.at("method").get<std::string>();
-  m.ladder_nodes = j.at("ladder_nodes").get<int>();
-  m.states = read_layout(j, "state", nx, /*controls=*/false);
-  m.inputs = read_layout(j, "input", nu, /*controls=*/true);
-  m.outputs = read_layout(j, "output", ny, /*controls=*/false);
-  m.x0 = read_vector(j.at("x0"), "x0");
-  m.u0 = read_vector(j.at("u0"), "u0");
-  m.A = read_matrix(j.at("A"), nx, nx, "A");
-  m.B = read_matrix(j.at("B"), nx, nu, "B");
-  m.C = read_matrix(j.at("C"), ny, nx, "C");
-  m.D = read_matrix(j.at("D"), ny, nu, "D");
-  m.state_amplitudes = read_vector(j.at("state_amplitudes"), "state_amplitudes");
-  m.input_amplitudes = read_vector(j.at("input_amplitudes"), "input_amplitudes");
-  m.state_fits = read_fits(j.at("state_fits"), "state_fits");
-  m.input_fits = read_fits(j.at("input_fits"), "input_fits");
-  validate(m);
-  return m;
-}
-
-void to_json(nlohmann::json& j, const LinearModel& model) { j = to_json(model); }
-void from_json(const nlohmann::json& j, LinearModel& model) { model = from_json(j); }
 
 std::vector<Derivative> padfield_derivatives(const LinearModel& m) {
   validate(m);

@@ -1,10 +1,10 @@
 #pragma once
 // A linear state-space model  x' = A x + B u,  y = C x + D u  about an operating point, with the
-// provenance of its Jacobians (method, amplitudes, per-column fit diagnostics), JSON I/O and the
-// Padfield stability-derivative table.
+// provenance of its Jacobians (method, amplitudes, per-column fit diagnostics) and the Padfield
+// stability-derivative table. Its JSON record is reports/linear_record.hpp (no JSON below
+// reports/).
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -40,25 +40,6 @@ void validate(const LinearModel& model);
 /// Model from a perturbation result with y = x (C = I, D = 0); outputs take the state layout.
 /// Layouts may be empty; otherwise they must match the sizes (validated).
 LinearModel make_linear_model(const PerturbResult& result, Layout states = {}, Layout inputs = {});
-
-/// JSON object:
-///   {"dimensions": {"states", "inputs", "outputs"}, "method", "ladder_nodes",
-///    "state_names", "state_units", "input_names", ..., "output_units" (Layout::names(), units()),
-///    "x0", "u0", "A", "B", "C", "D", "state_amplitudes", "input_amplitudes",
-///    "state_fits", "input_fits": [{"amplitude", "nonlinearity_index", "slope_spread"}]}
-/// Matrices are arrays of rows.  Numbers are written by nlohmann's shortest round-trip formatting
-/// (<= 17 significant digits, parse(dump(x)) == x bitwise, including -0.0 and subnormals);
-/// non-finite values (e.g. an infinite nonlinearity index) are written as the strings "inf",
-/// "-inf", "nan" because JSON has no such numbers.
-nlohmann::json to_json(const LinearModel& model);
-/// Inverse of to_json (validates the result; throws std::invalid_argument on malformed input,
-/// nlohmann::json exceptions on wrong JSON types). The layouts are built from the names
-/// (Layout::from_names): a name of the state or control table gets that row's kind.
-LinearModel from_json(const nlohmann::json& j);
-
-/// ADL hooks so that `nlohmann::json j = model;` and `j.get<LinearModel>()` work.
-void to_json(nlohmann::json& j, const LinearModel& model);
-void from_json(const nlohmann::json& j, LinearModel& model);
 
 /// One named stability or control derivative.
 struct Derivative {

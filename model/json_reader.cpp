@@ -26,12 +26,6 @@ std::string dump_short(const nlohmann::json& j) {
 InputError::InputError(const std::vector<std::string>& messages)
     : std::runtime_error(join(messages)), messages_(messages) {}
 
-std::string format_value(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 nlohmann::json read_json_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))

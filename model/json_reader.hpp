@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "model/number_text.hpp"
+
 namespace heliwake::model {
 
 /// Thrown when an input file is invalid; `what()` lists every violation, one per line.
@@ -101,8 +103,5 @@ class JsonReader {
   std::string file_;
   std::vector<std::string>& errors_;
 };
-
-/// Formats a double for messages: shortest round-trip representation.
-std::string format_value(double v);
 
 }  // namespace heliwake::model

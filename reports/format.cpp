@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "model/number_text.hpp"
+
 namespace heliwake::reports {
 
 namespace {
@@ -21,13 +23,7 @@ void append_number(Number v, std::string& out) {
 
 }  // namespace
 
-std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::string s;
-  append_number(v, s);
-  return s;
-}
+std::string format_number(double v) { return model::format_value(v); }
 
 Json json_number(double v) {
   if (std::isfinite(v)) return v;

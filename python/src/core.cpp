@@ -19,7 +19,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -32,16 +31,18 @@
 #include "analysis/modes.hpp"
 #include "analysis/tracking.hpp"
 #include "app/cli_util.hpp"
-#include "app/linearize_command.hpp"
 #include "linearize/helicopter.hpp"
 #include "model/case_loader.hpp"
 #include "model/evaluate.hpp"
 #include "model/json_reader.hpp"
 #include "reports/files.hpp"
 #include "reports/interrupt.hpp"
+#include "reports/linear_record.hpp"
+#include "reports/point_documents.hpp"
 #include "reports/runner.hpp"
 #include "reports/study.hpp"
 #include "reports/writers.hpp"
+#include "trim/continuation.hpp"
 #include "trim/trim.hpp"
 
 namespace py = pybind11;
@@ -106,10 +107,6 @@ std::vector<std::string> layout_units(const linearize::Layout& layout) {
   return units;
 }
 
-nlohmann::ordered_json vec3(const model::Vec3& v) {
-  return nlohmann::ordered_json::array({v.x(), v.y(), v.z()});
-}
-
 /// Restores SIGINT/SIGTERM to what Python had, whatever run_study installed.
 class SignalGuard {
  public:
@@ -141,7 +138,7 @@ Case load_case_text(const std::string& text, const std::string& name) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Trims (`heliwake trim`: run_trim; `heliwake linearize`: trim_for_linearization).
+// Trims (`heliwake trim`: run_trim; `heliwake linearize`: trim::trim_by_continuation).
 
 struct TrimRequest {
   double climb_deg = 0, sideslip_deg = 0, turn_rate_deg_s = 0, altitude_m = 0;
@@ -189,8 +186,8 @@ std::shared_ptr<TrimPoint> trim_from_hover(const Case& c, double speed_kt, const
     // As run_linearize (and analyse, simulate): continuation from hover in 10 kt steps.
     const trim::FlightCondition condition =
         app::flight_condition_option(q.climb_deg, q.sideslip_deg, q.turn_rate_deg_s, q.altitude_m);
-    p->result = app::trim_for_linearization(*c.aircraft, speed_kt, activation_from(q.activation),
-                                            false, p->continuation_kt, condition);
+    p->result = trim::trim_by_continuation(*c.aircraft, speed_kt, activation_from(q.activation),
+                                           false, p->continuation_kt, condition);
   }
   p->aircraft = c.aircraft;
   p->case_path = c.path;
@@ -246,7 +243,7 @@ Linearization linearize_point(const std::shared_ptr<TrimPoint>& t, const std::st
     options.derivative_breakdown = true;
     const bool automatic = method == "auto";
     options.method = automatic ? linearize::Method::region : linearize::method_from_string(method);
-    if (!amplitudes_path.empty()) options.amplitudes = linearize::load_amplitudes(amplitudes_path);
+    if (!amplitudes_path.empty()) options.amplitudes = reports::load_amplitudes(amplitudes_path);
     if (automatic) options.amplitudes = analysis::auto_amplitudes(*t->aircraft, t->result);
     *lin = linearize::linearize_trim(*t->aircraft, t->result, options);
   }
@@ -254,20 +251,10 @@ Linearization linearize_point(const std::shared_ptr<TrimPoint>& t, const std::st
 }
 
 std::string linearization_json(const Linearization& l) {
-  app::LinearizeArgs args;
-  args.case_path = l.trim->case_path;
-  args.speed_kt = l.trim->speed_kt;
-  args.wake = l.trim->wake;
-  args.method = l.method;
-  args.amplitudes_path = l.amplitudes_path;
-  args.climb_deg = l.trim->climb_deg;
-  args.sideslip_deg = l.trim->sideslip_deg;
-  args.turn_rate_deg_s = l.trim->turn_rate_deg_s;
-  args.altitude_m = l.trim->altitude_m;
-  return app::linearization_json(args, *l.trim->aircraft, l.trim->result, l.trim->continuation_kt,
-                                 *l.lin)
-             .dump(2) +
-         "\n";
+  const reports::LinearizationRequest request{l.trim->case_path, l.trim->speed_kt, l.trim->wake,
+                                              l.method, l.trim->continuation_kt};
+  return reports::dump_json(
+      reports::linearization_document(request, *l.trim->aircraft, l.trim->result, *l.lin));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -288,62 +275,7 @@ std::string evaluate(const Case& c, const Eigen::VectorXd& x_in, const Eigen::Ve
     py::gil_scoped_release release;
     ev = model::evaluate_detail(*c.aircraft, x, u, env, act, detail);
   }
-  nlohmann::ordered_json out;
-  auto& xd = out["state_derivative"];
-  for (int i = 0; i < model::kStateCount; ++i) {
-    const auto& info = model::kStateTable[static_cast<std::size_t>(i)];
-    xd[std::string(info.name) + "_dot"] = ev.x_dot[i];
-  }
-  auto& comps = out["components"];
-  for (int k = 0; k < model::kComponentCount; ++k) {
-    const auto& r = ev.components[static_cast<std::size_t>(k)];
-    comps[model::kComponentNames[static_cast<std::size_t>(k)]] = {
-        {"force_n", vec3(r.loads.force_B)},
-        {"moment_n_m", vec3(r.loads.moment_B)},
-        {"factor", r.factor},
-        {"induced_velocity_m_s", vec3(r.induced_B)}};
-  }
-  out["gravity_force_n"] = vec3(ev.gravity.force_B);
-  out["total_force_n"] = vec3(ev.total.force_B);
-  out["total_moment_n_m"] = vec3(ev.total.moment_B);
-  auto rotor = [](const model::RotorSummary& s) {
-    return nlohmann::ordered_json{{"thrust_n", s.thrust_n},
-                                  {"torque_n_m", s.torque_nm},
-                                  {"power_w", s.power_w},
-                                  {"ct", s.ct},
-                                  {"mu", s.mu},
-                                  {"mu_z", s.mu_z},
-                                  {"skew_deg", s.skew_rad * 180.0 / std::numbers::pi},
-                                  {"tpp_normal_body", vec3(s.tpp_normal_B)}};
-  };
-  out["main_rotor"] = rotor(ev.main_rotor);
-  out["tail_rotor"] = rotor(ev.tail_rotor);
-  out["total_power_w"] = ev.total_power_w;
-  out["inflow"] = {{"lambda0", x[model::sx::lambda0]},   {"lambda1c", x[model::sx::lambda1c]},
-                   {"lambda1s", x[model::sx::lambda1s]}, {"lambda0_tr", x[model::sx::lambda0_tr]},
-                   {"v_total", ev.main_rotor.v_total},   {"v_mass", ev.main_rotor.v_mass}};
-  out["density_kg_m3"] = ev.density;
-  auto& wake = out["wake"];
-  auto& stations = wake["stations"];
-  stations = nlohmann::ordered_json::array();
-  for (int i = 0; i < detail.wake.count; ++i) {
-    const auto& st = detail.wake.stations[static_cast<std::size_t>(i)];
-    stations.push_back({{"depth_m", st.depth},
-                        {"x_mid_m", st.x_mid},
-                        {"y_mid_m", st.y_mid},
-                        {"radius_m", st.radius},
-                        {"vi_m_s", st.v_i},
-                        {"chi_deg", st.chi * app::kRad2Deg}});
-  }
-  for (int k = 0; k < model::kWakeTargetCount; ++k) {
-    const auto ks = static_cast<std::size_t>(k);
-    wake["targets"][model::kWakeTargetNames[ks]] = {
-        {"factor", detail.factor[ks]},
-        {"activation", act.a[ks]},
-        {"triangles", detail.triangles[ks].size()},
-        {"induced_velocity_m_s", vec3(detail.induced_B[ks])}};
-  }
-  return out.dump();
+  return reports::dump_json(reports::evaluation_record(x, act, ev, detail));
 }
 
 // ---------------------------------------------------------------------------------------------

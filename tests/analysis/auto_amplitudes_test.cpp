@@ -43,8 +43,7 @@ TEST(AutoAmplitudes, PositiveFiniteAndControlsAtTheDoubletAmplitude) {
   ASSERT_TRUE(trim_40kt().converged);
   const analysis::AutoAmplitudeReport& r = report_1deg();
   const linearize::KindAmplitudes defaults;
-  // The amplitudes in the amplitudes-file units, with the doublet that set each one.
-  const nlohmann::ordered_json file = linearize::amplitudes_to_json(r.amplitudes);
+  // The amplitudes (SI), with the doublet that set each one.
   std::printf("auto amplitudes, Bo105 40 kt wake off, 1 deg doublets (%ld rhs evaluations):\n",
               r.total_rhs_evaluations);
   for (int i = 0; i < model::kStateCount; ++i) {
@@ -52,8 +51,8 @@ TEST(AutoAmplitudes, PositiveFiniteAndControlsAtTheDoubletAmplitude) {
     const int k = r.peak_control[static_cast<std::size_t>(i)];
     const std::string from =
         k >= 0 ? std::string(model::kControlTable[static_cast<std::size_t>(k)].name) : "-";
-    std::printf("  %-18s %-10.4g (from %s%s)\n", linearize::amplitude_key(info).c_str(),
-                file["variables"][linearize::amplitude_key(info)].get<double>(), from.c_str(),
+    std::printf("  %-12s %-10.4g %-6s (from %s%s)\n", info.name.data(), r.amplitudes.state[i],
+                info.unit.data(), from.c_str(),
                 r.floored[static_cast<std::size_t>(i)] ? ", floored" : "");
   }
   for (int i = 0; i < model::kStateCount; ++i) {

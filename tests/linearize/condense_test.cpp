@@ -11,7 +11,6 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -281,91 +280,6 @@ TEST(RemoveStates, DetectsNonZeroColumn) {
     EXPECT_NE(msg.find("0.125"), std::string::npos) << msg;
   }
   EXPECT_THROW(hl::remove_states(m, {9}), std::invalid_argument);
-}
-
-// ---------------------------------------------------------------------------------------------
-// JSON
-
-TEST(LinearModelJson, AwkwardDoublesRoundTripBitwise) {
-  const double values[] = {0.1,
-                           1.0 / 3.0,
-                           0.1 + 0.2,
-                           -0.0,
-                           5e-324,  // smallest subnormal
-                           std::numeric_limits<double>::min(),
-                           std::numeric_limits<double>::max(),
-                           -std::numeric_limits<double>::max(),
-                           1e23,
-                           9007199254740993.0,  // rounds to 2^53
-                           std::nextafter(1.0, 2.0),
-                           std::nextafter(1.0, 0.0),
-                           2.2250738585072009e-308,  // largest subnormal
-                           123456789.12345678,
-                           -7.2057594037927933e16};
-  for (double v : values) {
-    const nlohmann::json j = v;
-    const double back = nlohmann::json::parse(j.dump()).get<double>();
-    EXPECT_TRUE(same_bits(back, v)) << j.dump();
-  }
-}
-
-TEST(LinearModelJson, ModelRoundTripIsExact) {
-  hl::LinearModel m = two_time_scale(40.0);
-  m.A(0, 1) = -0.0;
-  m.A(2, 3) = 5e-324;
-  m.state_fits[1].nonlinearity_index = std::numeric_limits<double>::infinity();  // zero slope case
-  m.input_fits[0].slope_spread = std::numeric_limits<double>::quiet_NaN();
-  const std::string text = hl::to_json(m).dump(2);
-  const hl::LinearModel r = hl::from_json(nlohmann::json::parse(text));
-  EXPECT_TRUE(same_bits(r.A, m.A));
-  EXPECT_TRUE(same_bits(r.B, m.B));
-  EXPECT_TRUE(same_bits(r.C, m.C));
-  EXPECT_TRUE(same_bits(r.D, m.D));
-  EXPECT_TRUE(same_bits(r.x0, m.x0));
-  EXPECT_TRUE(same_bits(r.u0, m.u0));
-  EXPECT_TRUE(same_bits(r.state_amplitudes, m.state_amplitudes));
-  EXPECT_TRUE(same_bits(r.input_amplitudes, m.input_amplitudes));
-  EXPECT_EQ(r.states, m.states);
-  EXPECT_EQ(r.inputs, m.inputs);
-  EXPECT_EQ(r.outputs, m.outputs);
-  EXPECT_EQ(r.method, m.method);
-  EXPECT_EQ(r.ladder_nodes, m.ladder_nodes);
-  ASSERT_EQ(r.state_fits.size(), m.state_fits.size());
-  for (std::size_t i = 0; i < m.state_fits.size(); ++i) {
-    EXPECT_TRUE(same_bits(r.state_fits[i].amplitude, m.state_fits[i].amplitude));
-    EXPECT_TRUE(same_bits(r.state_fits[i].nonlinearity_index, m.state_fits[i].nonlinearity_index));
-    EXPECT_TRUE(same_bits(r.state_fits[i].slope_spread, m.state_fits[i].slope_spread));
-  }
-  EXPECT_TRUE(std::isnan(r.input_fits[0].slope_spread));
-  EXPECT_EQ(r.input_fits[1].slope_spread, 1.0 / 3.0);
-  // Matrices are arrays of rows.
-  const nlohmann::json j = hl::to_json(m);
-  ASSERT_EQ(j.at("B").size(), 7u);
-  ASSERT_EQ(j.at("B").at(0).size(), 2u);
-  EXPECT_EQ(j.at("B").at(3).at(1).get<double>(), m.B(3, 1));
-  // ADL hooks.
-  const nlohmann::json j2 = m;
-  EXPECT_EQ(j2, j);
-  EXPECT_TRUE(same_bits(j2.get<hl::LinearModel>().A, m.A));
-}
-
-TEST(LinearModelJson, EmptyBlocksAndMalformedInput) {
-  hl::LinearModel m;
-  m.A = Eigen::MatrixXd::Identity(2, 2);
-  m.B = Eigen::MatrixXd::Zero(2, 0);
-  m.C = Eigen::MatrixXd::Zero(0, 2);
-  m.D = Eigen::MatrixXd::Zero(0, 0);
-  m.x0 = Eigen::VectorXd::Zero(2);
-  m.u0 = Eigen::VectorXd::Zero(0);
-  const hl::LinearModel r = hl::from_json(nlohmann::json::parse(hl::to_json(m).dump()));
-  EXPECT_EQ(r.B.rows(), 2);
-  EXPECT_EQ(r.B.cols(), 0);
-  EXPECT_EQ(r.C.cols(), 2);
-  nlohmann::json bad = hl::to_json(m);
-  bad["A"][1] = nlohmann::json::array({1.0});
-  EXPECT_THROW(hl::from_json(bad), std::invalid_argument);
-  m.states = hl::state_layout({"only one"});
-  EXPECT_THROW(hl::to_json(m), std::invalid_argument);
 }
 
 // ---------------------------------------------------------------------------------------------

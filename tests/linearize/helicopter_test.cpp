@@ -193,11 +193,12 @@ TEST_F(Bo105, ModelsHaveTheStateTableNamesAndThePaperOrder) {
   EXPECT_EQ(lin.reduced.outputs, lin.reduced.states);
   EXPECT_EQ(lin.reduced.inputs, hl::Layout::all_controls());
   EXPECT_EQ(lin.full.states, hl::Layout::all_states());
-  // The descriptors come back from the JSON names.
-  const hl::LinearModel back = hl::from_json(hl::to_json(lin.without_heading_position));
-  EXPECT_EQ(back.states, mid);
-  EXPECT_EQ(back.inputs, lin.without_heading_position.inputs);
-  EXPECT_EQ(back.outputs, lin.without_heading_position.outputs);
+  // The descriptors come back from the names and units (what a record file keeps).
+  EXPECT_EQ(hl::Layout::from_names(mid.names(), mid.units(), /*controls=*/false, "test"), mid);
+  EXPECT_EQ(hl::Layout::from_names(lin.without_heading_position.inputs.names(),
+                                   lin.without_heading_position.inputs.units(),
+                                   /*controls=*/true, "test"),
+            lin.without_heading_position.inputs);
   EXPECT_EQ(lin.condensation.fast.size(), 10u);
   EXPECT_EQ(lin.derivatives.size(), 60u);
   // Reduced A entries are the derivative table's raw entries: M_q is A(q', q).
@@ -486,9 +487,8 @@ TEST_F(Bo105, RepeatedRunsAreBitIdenticalAndLeaveTheInputsUntouched) {
     EXPECT_TRUE(same_bits(a.full.B, b.full.B));
     EXPECT_TRUE(same_bits(a.reduced.A, b.reduced.A));
     EXPECT_TRUE(same_bits(a.reduced.B, b.reduced.B));
-    EXPECT_EQ(hl::to_json(a.reduced).dump(), hl::to_json(b.reduced).dump());
-    EXPECT_EQ(hl::to_json(a.without_heading_position).dump(),
-              hl::to_json(b.without_heading_position).dump());
+    EXPECT_TRUE(same_bits(a.without_heading_position.A, b.without_heading_position.A));
+    EXPECT_TRUE(same_bits(a.without_heading_position.B, b.without_heading_position.B));
     EXPECT_EQ(
         std::memcmp(&a.condensation.mismatch.value, &b.condensation.mismatch.value, sizeof(double)),
         0);
@@ -527,66 +527,6 @@ TEST_F(Bo105, InvalidAmplitudesAndOptionsAreRejectedByName) {
   hl::LinearizationOptions n;
   n.nodes = 9;  // perturb() accepts 2..8
   EXPECT_THROW(hl::linearize_trim(ac(), hover(), n), std::invalid_argument);
-}
-
-TEST(Amplitudes, FileOverridesKindsThenVariablesInFileUnits) {
-  const nlohmann::json doc = nlohmann::json::parse(R"({
-    "kinds": {"velocity_m_s": 1.5, "rate_deg_s": 4, "inflow": 0.001},
-    "variables": {"u_m_s": 2.0, "theta0_deg": 1.0, "beta1c_dot_deg_s": 20, "lambda0": 0.003}})");
-  const hl::Amplitudes a = hl::amplitudes_from_json(doc, "amp.json");
-  EXPECT_EQ(a.state[sx::u], 2.0);         // variable beats kind
-  EXPECT_EQ(a.state[sx::v], 1.5);         // kind beats default
-  EXPECT_EQ(a.state[sx::q], 4.0 * kDeg);  // deg/s -> rad/s
-  EXPECT_EQ(a.state[sx::beta1c_dot], 20.0 * kDeg);
-  EXPECT_EQ(a.state[sx::lambda0], 0.003);
-  EXPECT_EQ(a.state[sx::lambda1s], 0.001);
-  EXPECT_EQ(a.controls[cu::theta0], 1.0 * kDeg);
-  EXPECT_EQ(a.controls[cu::theta1s], 0.5 * kDeg);  // default
-  EXPECT_EQ(a.state[sx::phi], 2.0 * kDeg);         // default
-  // Empty file: the defaults.
-  const hl::Amplitudes d = hl::amplitudes_from_json(nlohmann::json::object(), "empty.json");
-  EXPECT_TRUE(
-      same_bits(Eigen::VectorXd(d.state), Eigen::VectorXd(hl::Amplitudes::from_kinds().state)));
-  // Written form reads back (deg round trip: within one rounding per conversion).
-  const hl::Amplitudes r =
-      hl::amplitudes_from_json(nlohmann::json::parse(hl::amplitudes_to_json(a).dump()), "rt.json");
-  for (int i = 0; i < model::kStateCount; ++i)
-    EXPECT_NEAR(r.state[i], a.state[i], 4e-16 * a.state[i]) << i;
-  for (int k = 0; k < model::kControlCount; ++k)
-    EXPECT_NEAR(r.controls[k], a.controls[k], 4e-16 * a.controls[k]) << k;
-  EXPECT_EQ(hl::amplitude_key(model::kStateTable[sx::beta0_dot]), "beta0_dot_deg_s");
-  EXPECT_EQ(hl::amplitude_key(model::kStateTable[sx::lambda0_tr]), "lambda0_tr");
-  EXPECT_EQ(hl::amplitude_key(model::kStateTable[sx::x]), "x_m");
-  EXPECT_EQ(hl::kind_key(model::VariableKind::flap_rate), "flap_rate_deg_s");
-}
-
-TEST(Amplitudes, BadFileListsEveryViolationWithPathValueAndRule) {
-  const nlohmann::json doc = nlohmann::json::parse(R"({
-    "kinds": {"velocity_m_s": -1, "rate": 5, "angle_deg": "2"},
-    "variables": {"theta0_rad": 0.01, "lambda0": 0.5, "p_deg_s": 0, "foo": 1},
-    "method": "region"})");
-  try {
-    hl::amplitudes_from_json(doc, "amp.json");
-    FAIL() << "no throw";
-  } catch (const model::InputError& e) {
-    const std::vector<std::string> expected{
-        "amp.json: method: unknown key: expected \"kinds\" and/or \"variables\"",
-        "amp.json: kinds.angle_deg = \"2\": must be a number",
-        "amp.json: kinds.rate: unknown key: expected one of angle_deg, rate_deg_s, velocity_m_s, "
-        "position_m, flap_deg, flap_rate_deg_s, inflow, control_deg",
-        "amp.json: kinds.velocity_m_s = -1: must be > 0",
-        "amp.json: variables.foo: unknown key: expected <state or control name>_<unit> such as "
-        "u_m_s, p_deg_s, theta_deg, beta1c_dot_deg_s, lambda0, theta0_deg",
-        "amp.json: variables.lambda0 = 0.5: must be <= 0.05",
-        "amp.json: variables.p_deg_s = 0: must be > 0",
-        "amp.json: variables.theta0_rad: unknown key: wrong or missing unit, the amplitude of "
-        "theta0 is given as \"theta0_deg\""};
-    EXPECT_EQ(e.messages(), expected);
-  }
-  EXPECT_THROW(hl::amplitudes_from_json(nlohmann::json::array(), "a.json"), model::InputError);
-  EXPECT_THROW(hl::amplitudes_from_json(nlohmann::json::parse(R"({"kinds": 3})"), "a.json"),
-               model::InputError);
-  EXPECT_THROW(hl::load_amplitudes("/nonexistent/amp.json"), model::InputError);
 }
 
 }  // namespace
