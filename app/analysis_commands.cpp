@@ -18,14 +18,13 @@
 #include "model/case_loader.hpp"
 #include "model/json_reader.hpp"
 #include "reports/format.hpp"
+#include "reports/names.hpp"
+#include "reports/point_documents.hpp"
 #include "trim/continuation.hpp"
 
 namespace heliwake::app {
 
 namespace {
-
-using nlohmann::ordered_json;
-using reports::json_number;
 
 void check_speed(double speed_kt) {
   if (!(std::isfinite(speed_kt) && speed_kt >= 0.0 && speed_kt <= kMaxSpeedKt))
@@ -33,24 +32,8 @@ void check_speed(double speed_kt) {
                                 " kt is outside [0, 400]");
 }
 
-/// "p" -> "p_deg_s", "u" -> "u_m_s", "lambda0" -> "lambda0": name with the display unit.
-std::string column_name(int state) {
-  const std::string unit = analysis::display_unit(state);
-  std::string suffix;
-  if (unit == "deg")
-    suffix = "_deg";
-  else if (unit == "deg/s")
-    suffix = "_deg_s";
-  else if (unit == "m/s")
-    suffix = "_m_s";
-  else if (unit == "m")
-    suffix = "_m";
-  return std::string(model::kStateTable[static_cast<std::size_t>(state)].name) + suffix;
-}
-
-std::string control_name(int k) {
-  return std::string(model::kControlTable[static_cast<std::size_t>(k)].name);
-}
+std::string column_name(int state) { return reports::display_column_name(state); }
+std::string control_name(int k) { return reports::control_name(k); }
 
 /// Trim (continuation from hover, as `linearize`) and linearize with the default options.
 struct TrimmedPoint {
@@ -75,83 +58,6 @@ bool trim_and_linearize(const std::string& case_path, double speed_kt, double al
   }
   point.lin = linearize::linearize_trim(point.aircraft, point.trim);
   return true;
-}
-
-ordered_json mode_json(const analysis::Mode& m, const std::vector<std::string>& names) {
-  ordered_json participation;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    participation[names[i]] = m.participation[static_cast<Eigen::Index>(i)];
-  return {{"real", m.real},
-          {"imag", m.imag},
-          {"wn_rad_s", m.wn_rad_s},
-          {"zeta", m.zeta},
-          {"period_s", json_number(m.period_s)},
-          {"t_half_s", json_number(m.t_half_s)},
-          {"t_double_s", json_number(m.t_double_s)},
-          {"label", m.label},
-          {"label_confidence", m.label_confidence},
-          {"longitudinal_share", m.longitudinal_share},
-          {"lateral_share", m.lateral_share},
-          {"rotor_share", m.rotor_share},
-          {"participation", participation}};
-}
-
-ordered_json modes_json(const analysis::ModalAnalysis& modes) {
-  ordered_json j = ordered_json::array();
-  for (const analysis::Mode& m : modes.modes) j.push_back(mode_json(m, modes.state_names));
-  return j;
-}
-
-ordered_json vector_json(const Eigen::VectorXd& v) {
-  ordered_json j = ordered_json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) j.push_back(json_number(v[i]));
-  return j;
-}
-
-ordered_json frequency_json(const analysis::FrequencyResponseSet& set) {
-  ordered_json channels = ordered_json::array();
-  for (std::size_t c = 0; c < set.channels.size(); ++c) {
-    const analysis::ChannelResponse& ch = set.channels[c];
-    channels.push_back({{"output", ch.output_name},
-                        {"input", ch.input_name},
-                        {"magnitude_unit", set.magnitude_units[c]},
-                        {"magnitude_db", vector_json(ch.magnitude_db)},
-                        {"phase_deg", vector_json(ch.phase_deg)}});
-  }
-  return channels;
-}
-
-/// Column j of a response matrix in display units (NaN rows beyond `rows`).
-ordered_json history_json(const Eigen::MatrixXd& m, Eigen::Index j, double factor) {
-  ordered_json a = ordered_json::array();
-  for (Eigen::Index k = 0; k < m.rows(); ++k) a.push_back(json_number(factor * m(k, j)));
-  return a;
-}
-
-ordered_json doublet_json(const analysis::DoubletResponse& d) {
-  ordered_json j;
-  j["input"] = control_name(d.doublet.input);
-  j["amplitude_deg"] = d.doublet.amplitude * kRad2Deg;
-  j["width_s"] = d.doublet.width_s;
-  j["start_s"] = d.doublet.start_s;
-  j["nonlinear_ok"] = d.nonlinear_ok;
-  j["nonlinear_message"] = d.nonlinear_message;
-  ordered_json& errors = j["normalised_rms_error"];
-  for (std::size_t k = 0; k < d.outputs.size(); ++k)
-    errors[std::string(model::kStateTable[static_cast<std::size_t>(d.outputs[k])].name)] =
-        json_number(d.normalised_rms_error[static_cast<Eigen::Index>(k)]);
-  ordered_json t = ordered_json::array();
-  for (double v : d.t) t.push_back(v);
-  j["time_s"] = t;
-  ordered_json& linear = j["linear"];
-  ordered_json& nonlinear = j["nonlinear"];
-  for (std::size_t k = 0; k < d.outputs.size(); ++k) {
-    const int s = d.outputs[k];
-    const double f = analysis::display_factor(s);
-    linear[column_name(s)] = history_json(d.linear, static_cast<Eigen::Index>(k), f);
-    nonlinear[column_name(s)] = history_json(d.nonlinear, static_cast<Eigen::Index>(k), f);
-  }
-  return j;
 }
 
 /// "%.4e" with the sign column kept for positive numbers.
@@ -195,53 +101,6 @@ std::string damp_table(const analysis::ModalAnalysis& modes) {
   return os.str();
 }
 
-ordered_json analysis_json(const AnalyseArgs& args, const model::Aircraft& aircraft,
-                           const trim::TrimResult& trim, const analysis::PointAnalysis& a) {
-  ordered_json j;
-  j["format"] = "heliwake-analysis";
-  j["format_version"] = 1;
-  j["case"] = args.case_path;
-  j["aircraft"] = aircraft.name;
-
-  // Operating point.
-  ordered_json& op = j["operating_point"];
-  op["speed_kt"] = args.speed_kt;
-  op["airspeed_m_s"] = trim.condition.airspeed_m_s;
-  op["altitude_m"] = trim.condition.altitude_m;
-  op["wake"] = args.wake;
-  ordered_json& act = op["wake_activation"];
-  for (int k = 0; k < model::kWakeTargetCount; ++k)
-    act[model::kWakeTargetNames[static_cast<std::size_t>(k)]] =
-        trim.activation.a[static_cast<std::size_t>(k)];
-  op["trim"] = {{"converged", trim.converged},
-                {"status", std::string(trim::to_string(trim.status))},
-                {"iterations", trim.iterations},
-                {"scaled_residual", json_number(trim.scaled_residual)}};
-  ordered_json& controls = op["controls_deg"];
-  for (int k = 0; k < model::kControlCount; ++k) controls[control_name(k)] = trim.u[k] * kRad2Deg;
-  op["phi_deg"] = trim.x[model::sx::phi] * kRad2Deg;
-  op["theta_deg"] = trim.x[model::sx::theta] * kRad2Deg;
-
-  // Modes: scaling used, then both models.
-  j["modal_scaling"] = {{"velocity_m_s", aircraft.main_rotor.tip_speed},
-                        {"rate_rad_s", aircraft.main_rotor.omega}};
-  j["reduced_modes"] = {{"states", a.reduced_modes.state_names},
-                        {"modes", modes_json(a.reduced_modes)}};
-  j["full_modes"] = {{"states", a.full_modes.state_names}, {"modes", modes_json(a.full_modes)}};
-
-  // Frequency responses.
-  ordered_json& fr = j["frequency_response"];
-  fr["omega_rad_s"] = vector_json(a.full_frequency_response.omega_rad_s);
-  fr["full"] = frequency_json(a.full_frequency_response);
-  fr["reduced"] = frequency_json(a.reduced_frequency_response);
-
-  // Doublets.
-  ordered_json& doublets = j["doublets"];
-  doublets = ordered_json::array();
-  for (const analysis::DoubletResponse& d : a.doublets) doublets.push_back(doublet_json(d));
-  return j;
-}
-
 int run_analyse(const AnalyseArgs& args) {
   check_speed(args.speed_kt);
   if (!args.out_path.empty()) check_output_file("--out", args.out_path);
@@ -280,7 +139,8 @@ int run_analyse(const AnalyseArgs& args) {
   }
   if (!args.out_path.empty()) {
     write_atomic(args.out_path,
-                 reports::dump_json(analysis_json(args, point.aircraft, point.trim, a)));
+                 reports::dump_json(reports::analysis_document(
+                     {args.case_path, args.speed_kt, args.wake}, point.aircraft, point.trim, a)));
     std::printf("\nwritten %s\n", args.out_path.c_str());
   }
   return nonlinear_ok ? 0 : 1;

@@ -3,7 +3,6 @@
 // `heliwake simulate` (a doublet response, nonlinear and linear, as CSV); docs/analysis.md §6.
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "analysis/helicopter_analysis.hpp"
@@ -47,11 +46,6 @@ int control_from_input_name(const std::string& name);
 /// pair): eigenvalue, damping, natural frequency (rad/s), time to half (or double) amplitude,
 /// label (confidence).
 std::string damp_table(const analysis::ModalAnalysis& modes);
-
-/// The JSON document of `heliwake analyse --out` (docs/analysis.md §6).
-nlohmann::ordered_json analysis_json(const AnalyseArgs& args, const model::Aircraft& aircraft,
-                                     const trim::TrimResult& trim,
-                                     const analysis::PointAnalysis& analysis);
 
 /// Runs the commands: 0 done, 1 trim (or the nonlinear integration) failed; throws
 /// std::invalid_argument / model::InputError for bad input (exit code 2 in main).

@@ -189,4 +189,147 @@ Json evaluation_record(const model::State& x, const model::WakeActivation& activ
   return out;
 }
 
+std::string display_column_name(int state) {
+  const std::string unit = analysis::display_unit(state);
+  std::string suffix;
+  if (unit == "deg")
+    suffix = "_deg";
+  else if (unit == "deg/s")
+    suffix = "_deg_s";
+  else if (unit == "m/s")
+    suffix = "_m_s";
+  else if (unit == "m")
+    suffix = "_m";
+  return std::string(model::kStateTable[static_cast<std::size_t>(state)].name) + suffix;
+}
+
+Json mode_record(const analysis::Mode& m, const std::vector<std::string>& names) {
+  Json participation = Json::object();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    participation[names[i]] = json_number(m.participation[static_cast<Eigen::Index>(i)]);
+  return {{"real", json_number(m.real)},
+          {"imag", json_number(m.imag)},
+          {"wn_rad_s", json_number(m.wn_rad_s)},
+          {"damping", json_number(m.zeta)},
+          {"label", m.label},
+          {"label_confidence", json_number(m.label_confidence)},
+          {"period_s", json_number(m.period_s)},
+          {"t_half_s", json_number(m.t_half_s)},
+          {"t_double_s", json_number(m.t_double_s)},
+          {"longitudinal_share", json_number(m.longitudinal_share)},
+          {"lateral_share", json_number(m.lateral_share)},
+          {"rotor_share", json_number(m.rotor_share)},
+          {"participation", participation}};
+}
+
+namespace {
+
+Json mode_list(const analysis::ModalAnalysis& modes) {
+  Json j = Json::array();
+  for (const analysis::Mode& m : modes.modes) j.push_back(mode_record(m, modes.state_names));
+  return j;
+}
+
+Json eigen_list(const Eigen::VectorXd& v) {
+  Json j = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) j.push_back(json_number(v[i]));
+  return j;
+}
+
+Json frequency_channels(const analysis::FrequencyResponseSet& set) {
+  Json channels = Json::array();
+  for (std::size_t c = 0; c < set.channels.size(); ++c) {
+    const analysis::ChannelResponse& ch = set.channels[c];
+    channels.push_back({{"output", ch.output_name},
+                        {"input", ch.input_name},
+                        {"magnitude_unit", set.magnitude_units[c]},
+                        {"magnitude_db", eigen_list(ch.magnitude_db)},
+                        {"phase_deg", eigen_list(ch.phase_deg)}});
+  }
+  return channels;
+}
+
+/// Column j of a response matrix in display units.
+Json history_column(const Eigen::MatrixXd& m, Eigen::Index j, double factor) {
+  Json a = Json::array();
+  for (Eigen::Index k = 0; k < m.rows(); ++k) a.push_back(json_number(factor * m(k, j)));
+  return a;
+}
+
+Json doublet_record(const analysis::DoubletResponse& d) {
+  Json j;
+  j["input"] = std::string(model::kControlTable[static_cast<std::size_t>(d.doublet.input)].name);
+  j["amplitude_deg"] = json_number(d.doublet.amplitude * kRad2Deg);
+  j["width_s"] = json_number(d.doublet.width_s);
+  j["start_s"] = json_number(d.doublet.start_s);
+  j["nonlinear_ok"] = d.nonlinear_ok;
+  j["nonlinear_message"] = d.nonlinear_message;
+  Json& errors = j["normalised_rms_error"];
+  for (std::size_t k = 0; k < d.outputs.size(); ++k)
+    errors[std::string(model::kStateTable[static_cast<std::size_t>(d.outputs[k])].name)] =
+        json_number(d.normalised_rms_error[static_cast<Eigen::Index>(k)]);
+  j["time_s"] = number_list(d.t);
+  Json& linear = j["linear"];
+  Json& nonlinear = j["nonlinear"];
+  for (std::size_t k = 0; k < d.outputs.size(); ++k) {
+    const int s = d.outputs[k];
+    const double f = analysis::display_factor(s);
+    linear[display_column_name(s)] = history_column(d.linear, static_cast<Eigen::Index>(k), f);
+    nonlinear[display_column_name(s)] =
+        history_column(d.nonlinear, static_cast<Eigen::Index>(k), f);
+  }
+  return j;
+}
+
+}  // namespace
+
+Json analysis_document(const AnalysisRequest& request, const model::Aircraft& aircraft,
+                       const trim::TrimResult& trim, const analysis::PointAnalysis& a) {
+  Json j;
+  j["format"] = "heliwake-analysis";
+  j["format_version"] = 2;  // 2: a mode's damping is "damping" (was "zeta"), as in every file
+  j["case"] = request.case_path;
+  j["aircraft"] = aircraft.name;
+
+  // Operating point.
+  Json& op = j["operating_point"];
+  op["speed_kt"] = json_number(request.speed_kt);
+  op["airspeed_m_s"] = json_number(trim.condition.airspeed_m_s);
+  op["altitude_m"] = json_number(trim.condition.altitude_m);
+  op["wake"] = request.wake;
+  Json& act = op["wake_activation"];
+  for (int k = 0; k < model::kWakeTargetCount; ++k)
+    act[model::kWakeTargetNames[static_cast<std::size_t>(k)]] =
+        json_number(trim.activation.a[static_cast<std::size_t>(k)]);
+  op["trim"] = {{"converged", trim.converged},
+                {"status", std::string(trim::to_string(trim.status))},
+                {"iterations", trim.iterations},
+                {"scaled_residual", json_number(trim.scaled_residual)}};
+  Json& controls = op["controls_deg"];
+  for (int k = 0; k < model::kControlCount; ++k)
+    controls[std::string(model::kControlTable[static_cast<std::size_t>(k)].name)] =
+        json_number(trim.u[k] * kRad2Deg);
+  op["phi_deg"] = json_number(trim.x[model::sx::phi] * kRad2Deg);
+  op["theta_deg"] = json_number(trim.x[model::sx::theta] * kRad2Deg);
+
+  // Modes: scaling used, then both models.
+  j["modal_scaling"] = {{"velocity_m_s", json_number(aircraft.main_rotor.tip_speed)},
+                        {"rate_rad_s", json_number(aircraft.main_rotor.omega)}};
+  j["reduced_modes"] = {{"states", a.reduced_modes.state_names},
+                        {"modes", mode_list(a.reduced_modes)}};
+  j["full_modes"] = {{"states", a.full_modes.state_names}, {"modes", mode_list(a.full_modes)}};
+
+  // Frequency responses.
+  Json& fr = j["frequency_response"];
+  fr["omega_rad_s"] = eigen_list(a.full_frequency_response.omega_rad_s);
+  fr["full"] = frequency_channels(a.full_frequency_response);
+  fr["reduced"] = frequency_channels(a.reduced_frequency_response);
+
+  // Doublets.
+  Json& doublets = j["doublets"];
+  doublets = Json::array();
+  for (const analysis::DoubletResponse& d : a.doublets) doublets.push_back(doublet_record(d));
+  return j;
+}
+
 }  // namespace heliwake::reports

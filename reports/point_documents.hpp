@@ -3,13 +3,16 @@
 // module alike (issue 22: one result model, app/ only parses, calls and prints):
 //   - the linearization document of `heliwake linearize --out` (docs/linearization.md §7) and
 //     of heliwake.Linearization.to_json() in Python;
-//   - the evaluation document of `heliwake eval` and of heliwake.evaluate() in Python.
+//   - the evaluation document of `heliwake eval` and of heliwake.evaluate() in Python;
+//   - the analysis document of `heliwake analyse --out`, with the one record of a mode.
 // Numbers are json_number (non-finite values as the strings "inf", "-inf", "nan"); the text is
 // dump_json's (reports/format.hpp), shortest round-trip numbers, deterministic.
 
 #include <string>
 #include <vector>
 
+#include "analysis/helicopter_analysis.hpp"
+#include "analysis/modes.hpp"
 #include "linearize/helicopter.hpp"
 #include "model/evaluate.hpp"
 #include "reports/format.hpp"
@@ -39,5 +42,28 @@ Json linearization_document(const LinearizationRequest& request, const model::Ai
 /// geometric factor (`x` and `activation` are the evaluated state and wake activation).
 Json evaluation_record(const model::State& x, const model::WakeActivation& activation,
                        const model::Evaluation& ev, const model::EvaluationDetail& detail);
+
+/// A state's column name with its display unit (analysis::display_unit): "p" -> "p_deg_s",
+/// "u" -> "u_m_s", "theta" -> "theta_deg", "lambda0" -> "lambda0".
+std::string display_column_name(int state);
+
+/// The record of one mode. Every file that lists modes starts a mode with the same keys, in this
+/// order: "real", "imag" (1/s), "wn_rad_s", "damping" (zeta; -1 for a real root > 0), "label";
+/// this record adds "label_confidence", "period_s", "t_half_s", "t_double_s" (non-finite as
+/// strings), the longitudinal, lateral and rotor shares and the participation of every state in
+/// `state_names`.
+Json mode_record(const analysis::Mode& mode, const std::vector<std::string>& state_names);
+
+/// What an analysis document says of how it was asked for.
+struct AnalysisRequest {
+  std::string case_path;
+  double speed_kt = 0.0;
+  std::string wake = "off";
+};
+
+/// The document of `heliwake analyse --out` (docs/analysis.md §6): operating point, modal
+/// scaling, the modes of both models, the frequency responses and the doublets.
+Json analysis_document(const AnalysisRequest& request, const model::Aircraft& aircraft,
+                       const trim::TrimResult& trim, const analysis::PointAnalysis& analysis);
 
 }  // namespace heliwake::reports
