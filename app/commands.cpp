@@ -7,7 +7,6 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 #include "app/analysis_commands.hpp"
 #include "app/cli_util.hpp"
@@ -169,38 +168,11 @@ int run_wake(const std::string& case_path, const std::string& point_path,
   }
   model::EvaluationDetail detail;
   (void)model::evaluate_detail(ac, x, u, env, activation, detail);
-  std::ostringstream g, t, c;
-  g.precision(12);
-  t.precision(12);
-  c.precision(12);
-  g << "station,depth_m,x_mid_m,y_mid_m,radius_m,vi_m_s,chi_deg\n";
-  for (int i = 0; i < detail.wake.count; ++i) {
-    const auto& st = detail.wake.stations[static_cast<std::size_t>(i)];
-    g << i << "," << st.depth << "," << st.x_mid << "," << st.y_mid << "," << st.radius << ","
-      << st.v_i << "," << st.chi * kRad2Deg << "\n";
-  }
-  t << "component,triangle,x1_m,y1_m,x2_m,y2_m,x3_m,y3_m,depth_m,circle_x_m,circle_y_m,circle_r_m,"
-       "area_m2,factor,edge_on\n";
-  c << "component,factor,vi_x_m_s,vi_y_m_s,vi_z_m_s\n";
-  for (int k = 0; k < model::kWakeTargetCount; ++k) {
-    const auto ks = static_cast<std::size_t>(k);
-    const char* name = model::kWakeTargetNames[ks];
-    for (std::size_t i = 0; i < detail.triangles[ks].size(); ++i) {
-      const auto& d = detail.triangles[ks][i];
-      t << name << "," << i;
-      for (const auto& v : d.vertices_xy) t << "," << v.x() << "," << v.y();
-      t << "," << d.depth << "," << d.circle.centre.x() << "," << d.circle.centre.y() << ","
-        << d.circle.radius << "," << d.area << "," << d.factor << "," << (d.edge_on ? 1 : 0)
-        << "\n";
-    }
-    const auto& vi = detail.induced_B[ks];
-    c << name << "," << detail.factor[ks] << "," << vi.x() << "," << vi.y() << "," << vi.z()
-      << "\n";
-  }
+  const reports::WakeTables tables = reports::wake_tables(detail);
   const std::filesystem::path dir(out_dir);
-  write_atomic(dir / "wake_geometry.csv", g.str());
-  write_atomic(dir / "wake_triangles.csv", t.str());
-  write_atomic(dir / "wake_components.csv", c.str());
+  write_atomic(dir / "wake_geometry.csv", tables.geometry);
+  write_atomic(dir / "wake_triangles.csv", tables.triangles);
+  write_atomic(dir / "wake_components.csv", tables.components);
   return 0;
 }
 

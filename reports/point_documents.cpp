@@ -189,6 +189,34 @@ Json evaluation_record(const model::State& x, const model::WakeActivation& activ
   return out;
 }
 
+WakeTables wake_tables(const model::EvaluationDetail& detail) {
+  CsvText g({"station", "depth_m", "x_mid_m", "y_mid_m", "radius_m", "vi_m_s", "chi_deg"});
+  for (int i = 0; i < detail.wake.count; ++i) {
+    const auto& st = detail.wake.stations[static_cast<std::size_t>(i)];
+    g.integer(i).number(st.depth).number(st.x_mid).number(st.y_mid).number(st.radius);
+    g.number(st.v_i).number(st.chi * kRad2Deg).end_row();
+  }
+  CsvText t({"component", "triangle", "x1_m", "y1_m", "x2_m", "y2_m", "x3_m", "y3_m", "depth_m",
+             "circle_x_m", "circle_y_m", "circle_r_m", "area_m2", "factor", "edge_on"});
+  CsvText c({"component", "factor", "vi_x_m_s", "vi_y_m_s", "vi_z_m_s"});
+  for (int k = 0; k < model::kWakeTargetCount; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    const char* name = model::kWakeTargetNames[ks];
+    for (std::size_t i = 0; i < detail.triangles[ks].size(); ++i) {
+      const auto& d = detail.triangles[ks][i];
+      t.text(name).integer(static_cast<long long>(i));
+      for (const auto& v : d.vertices_xy) t.number(v.x()).number(v.y());
+      t.number(d.depth).number(d.circle.centre.x()).number(d.circle.centre.y());
+      t.number(d.circle.radius).number(d.area).number(d.factor).integer(d.edge_on ? 1 : 0);
+      t.end_row();
+    }
+    const auto& vi = detail.induced_B[ks];
+    c.text(name).number(detail.factor[ks]).number(vi.x()).number(vi.y()).number(vi.z());
+    c.end_row();
+  }
+  return {g.str(), t.str(), c.str()};
+}
+
 std::string display_column_name(int state) {
   const std::string unit = analysis::display_unit(state);
   std::string suffix;

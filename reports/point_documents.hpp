@@ -43,6 +43,16 @@ Json linearization_document(const LinearizationRequest& request, const model::Ai
 Json evaluation_record(const model::State& x, const model::WakeActivation& activation,
                        const model::Evaluation& ev, const model::EvaluationDetail& detail);
 
+/// The three tables of `heliwake wake --out DIR` for one evaluation (docs/wake.md §4): the wake
+/// stations (xz view), every target's triangles or chords (xy view) and every target's factor and
+/// induced velocity. Numbers in the shortest round-trip form (CsvText).
+struct WakeTables {
+  std::string geometry;    ///< wake_geometry.csv
+  std::string triangles;   ///< wake_triangles.csv
+  std::string components;  ///< wake_components.csv
+};
+WakeTables wake_tables(const model::EvaluationDetail& detail);
+
 /// A state's column name with its display unit (analysis::display_unit): "p" -> "p_deg_s",
 /// "u" -> "u_m_s", "theta" -> "theta_deg", "lambda0" -> "lambda0".
 std::string display_column_name(int state);
