@@ -30,8 +30,8 @@ from . import _core
 
 __all__ = [
     "CaseError", "Case", "load_case", "load_case_text", "trim", "trim_sweep", "write_trim",
-    "trim_files", "linearize", "evaluate", "modes", "frequency_response", "doublet", "chirp",
-    "study", "hq_levels", "TrimPoint", "Linearization", "LinearModel", "STATE_NAMES", "STATE_UNITS",
+    "trim_files", "operating_point", "linearize", "evaluate", "modes", "frequency_response", "doublet", "chirp",
+    "study", "hq_levels", "TrimPoint", "OperatingPoint", "Linearization", "LinearModel", "STATE_NAMES", "STATE_UNITS",
     "CONTROL_NAMES", "CONTROL_UNITS", "WAKE_TARGETS", "CONFIG_NAMES",
 ]
 
@@ -47,6 +47,7 @@ _INPUT_NAMES = {"col": "theta0", "lon": "theta1s", "lat": "theta1c", "ped": "the
 TrimPoint = _core.TrimPoint
 Linearization = _core.Linearization
 LinearModel = _core.LinearModel
+OperatingPoint = _core.OperatingPoint
 
 
 class CaseError(ValueError):
@@ -331,22 +332,29 @@ TrimPoint.__repr__ = _trim_repr
 # --------------------------------------------------------------------------------------------
 # Linearization.
 
-def linearize(trim_point, method="region", amplitudes=None):
-    """Linearizes about a converged TrimPoint: ``heliwake linearize`` (the full model without
-    heading and position, 18 states, and the condensed 8-state model; derivative breakdown).
+def linearize(point, method="region", amplitudes=None):
+    """Linearizes about a converged TrimPoint or an OperatingPoint: ``heliwake linearize`` (the
+    full model without heading and position, 18 states, and the condensed 8-state model;
+    derivative breakdown).
 
     ``method``: "region" (amplitude fit), "central" or "auto" (amplitudes derived from the
-    trim); ``amplitudes``: a file of amplitude overrides (docs/linearization.md), not with auto.
-    The OperatingPoint of the structure issue (22) is accepted once it exists.
+    trim's doublet responses: a TrimPoint only); ``amplitudes``: a file of amplitude overrides
+    (docs/linearization.md), not with auto. Of an OperatingPoint the density and wind are frozen
+    as at a trim; its Linearization has no trim_point, so to_json(), doublet() and chirp(),
+    which record or start from the trim, raise ValueError.
     """
-    if not isinstance(trim_point, TrimPoint):
-        raise ValueError(f"trim_point: {trim_point!r} is not a TrimPoint")
+    if not isinstance(point, (TrimPoint, OperatingPoint)):
+        raise ValueError(f"point: {point!r} is not a TrimPoint or an OperatingPoint")
     if method not in ("region", "central", "auto"):
         raise ValueError(f"method: {method!r} is not one of region, central, auto")
     amp = "" if amplitudes is None else os.fspath(amplitudes)
     if amp and method == "auto":
         raise ValueError("amplitudes: cannot be combined with method 'auto' (auto derives them)")
-    return _core.linearize(trim_point, method, amp)
+    if isinstance(point, OperatingPoint):
+        if method == "auto":
+            raise ValueError("method: 'auto' needs a TrimPoint (it simulates from the trim)")
+        return _core.linearize_operating_point(point, method, amp)
+    return _core.linearize(point, method, amp)
 
 
 def _lin_to_json(self):
@@ -424,24 +432,84 @@ def evaluate(case, state, controls, environment=None, wake="off"):
     c = _case(case)
     x = _vector("state", state, STATE_NAMES)
     u = _vector("controls", controls, CONTROL_NAMES)
-    env = _core.Environment()
-    if environment is not None:
-        if not isinstance(environment, dict):
-            raise ValueError("environment: a dict is needed")
-        for k, v in environment.items():
-            if not hasattr(env, k):
-                raise ValueError(f"environment: unknown key {k!r}")
-            if k in ("wind_ned_m_s", "wind_body_m_s"):
-                v = np.asarray(v, dtype=float)
-                if v.shape != (3,) or not np.all(np.isfinite(v)):
-                    raise ValueError(f"environment[{k!r}]: 3 finite values needed")
-            elif k in ("density_from_altitude", "wind_in_body"):
-                v = bool(v)
-            else:
-                v = _number(f"environment[{k!r}]", v)
-            setattr(env, k, v)
+    env = _environment(environment)
     act, _, _ = _wake(wake)
     return json.loads(_core.evaluate(c._core, x, u, env, act))
+
+
+def _environment(environment):
+    """A _core.Environment from None (the defaults) or a dict of its fields."""
+    env = _core.Environment()
+    if environment is None:
+        return env
+    if not isinstance(environment, dict):
+        raise ValueError("environment: a dict is needed")
+    for k, v in environment.items():
+        if not hasattr(env, k):
+            raise ValueError(f"environment: unknown key {k!r}")
+        if k in ("wind_ned_m_s", "wind_body_m_s"):
+            v = np.asarray(v, dtype=float)
+            if v.shape != (3,) or not np.all(np.isfinite(v)):
+                raise ValueError(f"environment[{k!r}]: 3 finite values needed")
+        elif k in ("density_from_altitude", "wind_in_body"):
+            v = bool(v)
+        else:
+            v = _number(f"environment[{k!r}]", v)
+        setattr(env, k, v)
+    return env
+
+
+def _environment_dict(env):
+    return {"density_from_altitude": env.density_from_altitude,
+            "density_kg_m3": env.density_kg_m3,
+            "temperature_offset_k": env.temperature_offset_k,
+            "wind_ned_m_s": np.array(env.wind_ned_m_s),
+            "wind_in_body": env.wind_in_body,
+            "wind_body_m_s": np.array(env.wind_body_m_s)}
+
+
+def operating_point(case, state, controls, environment=None, wake="off"):
+    """An OperatingPoint of the full model (state, controls, environment, wake activation): what
+    ``linearize`` takes besides a TrimPoint, e.g. a perturbed or off-trim point. Arguments as for
+    ``evaluate``; ``TrimPoint.operating_point()`` gives the trim's own."""
+    c = _case(case)
+    x = _vector("state", state, STATE_NAMES)
+    u = _vector("controls", controls, CONTROL_NAMES)
+    act, _, _ = _wake(wake)
+    return _core.operating_point(c._core, x, u, _environment(environment), act)
+
+
+def _op_state(self):
+    """The state as a dict name -> value (SI, radians; STATE_NAMES order)."""
+    return dict(zip(STATE_NAMES, self.state_vector.tolist()))
+
+
+def _op_controls(self):
+    """The controls as a dict name -> value (rad; CONTROL_NAMES order)."""
+    return dict(zip(CONTROL_NAMES, self.controls_vector.tolist()))
+
+
+def _op_environment(self):
+    """The environment as a dict (the form ``evaluate`` and ``operating_point`` take)."""
+    return _environment_dict(self.environment_object)
+
+
+def _op_repr(self):
+    return f"<heliwake.OperatingPoint u = {self.state_vector[STATE_NAMES.index('u')]:g} m/s>"
+
+
+OperatingPoint.state = property(_op_state, doc=_op_state.__doc__)
+OperatingPoint.controls = property(_op_controls, doc=_op_controls.__doc__)
+OperatingPoint.environment = property(_op_environment, doc=_op_environment.__doc__)
+OperatingPoint.__repr__ = _op_repr
+
+
+def _trim_operating_point(self):
+    """The trim as an OperatingPoint (state, controls, environment, activation)."""
+    return _core.trim_operating_point(self)
+
+
+TrimPoint.operating_point = _trim_operating_point
 
 
 # --------------------------------------------------------------------------------------------

@@ -75,8 +75,18 @@ struct TrimPoint {
   std::vector<double> continuation_kt;  ///< from_hover: speeds trimmed on the way
 };
 
-/// A linearization (`heliwake linearize`).
+/// An operating point of the full model (model::OperatingPoint) with its aircraft: what
+/// linearize_point takes besides the options.
+struct OperatingPoint {
+  std::shared_ptr<const model::Aircraft> aircraft;
+  std::string case_path;
+  model::OperatingPoint point;
+};
+
+/// A linearization (`heliwake linearize`): of a trim point, or of an operating point (then
+/// `trim` is null and the document, the doublets and the chirps, which need the trim, refuse).
 struct Linearization {
+  std::shared_ptr<const model::Aircraft> aircraft;
   std::shared_ptr<const TrimPoint> trim;
   std::string method;  ///< as given: region, central, auto
   std::shared_ptr<const linearize::HelicopterLinearization> lin;
@@ -247,14 +257,38 @@ Linearization linearize_point(const std::shared_ptr<TrimPoint>& t, const std::st
     if (automatic) options.amplitudes = analysis::auto_amplitudes(*t->aircraft, t->result);
     *lin = linearize::linearize_trim(*t->aircraft, t->result, options);
   }
-  return {t, method, lin, amplitudes_path};
+  return {t->aircraft, t, method, lin, amplitudes_path};
+}
+
+Linearization linearize_operating_point(const OperatingPoint& p, const std::string& method,
+                                        const std::string& amplitudes_path) {
+  auto lin = std::make_shared<linearize::HelicopterLinearization>();
+  {
+    py::gil_scoped_release release;
+    linearize::LinearizationOptions options;
+    options.derivative_breakdown = true;
+    options.method = linearize::method_from_string(method);
+    if (!amplitudes_path.empty()) options.amplitudes = reports::load_amplitudes(amplitudes_path);
+    *lin = linearize::linearize_point(*p.aircraft, p.point, options);
+  }
+  return {p.aircraft, nullptr, method, lin, amplitudes_path};
+}
+
+/// The trim point behind `l`; throws naming what needs it when `l` is of an operating point.
+const TrimPoint& trim_of(const Linearization& l, const char* what) {
+  if (!l.trim)
+    throw std::invalid_argument(std::string(what) +
+                                ": needs a linearization of a TrimPoint (it records or starts "
+                                "from the trim); this one is of an OperatingPoint");
+  return *l.trim;
 }
 
 std::string linearization_json(const Linearization& l) {
-  const reports::LinearizationRequest request{l.trim->case_path, l.trim->speed_kt, l.trim->wake,
-                                              l.method, l.trim->continuation_kt};
+  const TrimPoint& t = trim_of(l, "to_json");
+  const reports::LinearizationRequest request{t.case_path, t.speed_kt, t.wake, l.method,
+                                              t.continuation_kt};
   return reports::dump_json(
-      reports::linearization_document(request, *l.trim->aircraft, l.trim->result, *l.lin));
+      reports::linearization_document(request, *l.aircraft, t.result, *l.lin));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -367,6 +401,7 @@ py::array_t<std::complex<double>> frequency_response(const LinearModel& m,
 
 py::dict doublet(const Linearization& l, int input, double amplitude_rad, double width_s,
                  double start_s, double duration_s, double dt_s, bool nonlinear) {
+  const TrimPoint& t = trim_of(l, "doublet");
   analysis::DoubletResponse r;
   {
     py::gil_scoped_release release;
@@ -375,8 +410,8 @@ py::dict doublet(const Linearization& l, int input, double amplitude_rad, double
     d.amplitude = amplitude_rad;
     d.width_s = width_s;
     d.start_s = start_s;
-    r = analysis::doublet_response(*l.trim->aircraft, l.trim->result,
-                                   l.lin->without_heading_position, d, duration_s, dt_s, nonlinear);
+    r = analysis::doublet_response(*l.aircraft, t.result, l.lin->without_heading_position, d,
+                                   duration_s, dt_s, nonlinear);
   }
   py::dict out;
   std::vector<std::string> names;
@@ -395,6 +430,7 @@ py::dict doublet(const Linearization& l, int input, double amplitude_rad, double
 py::dict chirp(const Linearization& l, int input, double amplitude_rad, double omega_start,
                double omega_end, double sweep_s, double fade_s, double start_s, double dt_s,
                double duration_s, bool nonlinear) {
+  const TrimPoint& t = trim_of(l, "chirp");
   analysis::ChirpResponse r;
   {
     py::gil_scoped_release release;
@@ -410,8 +446,7 @@ py::dict chirp(const Linearization& l, int input, double amplitude_rad, double o
     o.dt_s = dt_s;
     o.duration_s = duration_s;
     o.nonlinear = nonlinear;
-    r = analysis::chirp_response(*l.trim->aircraft, l.trim->result, l.lin->without_heading_position,
-                                 c, o);
+    r = analysis::chirp_response(*l.aircraft, t.result, l.lin->without_heading_position, c, o);
   }
   py::dict out;
   std::vector<std::string> names;
@@ -713,19 +748,51 @@ PYBIND11_MODULE(_core, m) {
           [](const hp::LinearModel& l) { return hp::layout_units(l.model.outputs); })
       .def_property_readonly("method", [](const hp::LinearModel& l) { return l.model.method; });
 
-  py::class_<hp::Linearization>(m, "Linearization")
+  py::class_<hp::OperatingPoint>(m, "OperatingPoint")
       .def_property_readonly(
-          "full",
-          [](const hp::Linearization& l) {
-            return hp::LinearModel{l.lin->without_heading_position, l.trim->aircraft};
-          })
+          "state_vector", [](const hp::OperatingPoint& p) -> Eigen::VectorXd { return p.point.x; })
+      .def_property_readonly(
+          "controls_vector",
+          [](const hp::OperatingPoint& p) -> Eigen::VectorXd { return p.point.u; })
+      .def_property_readonly("environment_object",
+                             [](const hp::OperatingPoint& p) { return p.point.environment; })
+      .def_property_readonly("activation",
+                             [](const hp::OperatingPoint& p) { return p.point.activation.a; })
+      .def_property_readonly(
+          "density_kg_m3", [](const hp::OperatingPoint& p) { return model::air_density(p.point); })
+      .def_readonly("case_path", &hp::OperatingPoint::case_path);
+  m.def("operating_point", [](const hp::Case& c, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                              const model::Environment& env,
+                              const std::array<double, model::kWakeTargetCount>& activation) {
+    if (x.size() != model::kStateCount || u.size() != model::kControlCount)
+      throw std::invalid_argument("state, controls: " + std::to_string(model::kStateCount) +
+                                  " and " + std::to_string(model::kControlCount) +
+                                  " entries needed");
+    hp::OperatingPoint p;
+    p.aircraft = c.aircraft;
+    p.case_path = c.path;
+    p.point.x = x;
+    p.point.u = u;
+    p.point.environment = env;
+    p.point.activation = hp::activation_from(activation);
+    return p;
+  });
+  m.def("trim_operating_point", [](const hp::TrimPoint& t) {
+    return hp::OperatingPoint{t.aircraft, t.case_path, t.result.operating_point()};
+  });
+
+  py::class_<hp::Linearization>(m, "Linearization")
+      .def_property_readonly("full",
+                             [](const hp::Linearization& l) {
+                               return hp::LinearModel{l.lin->without_heading_position, l.aircraft};
+                             })
       .def_property_readonly("full22",
                              [](const hp::Linearization& l) {
                                return hp::LinearModel{l.lin->full, {}};
                              })
       .def_property_readonly("reduced",
                              [](const hp::Linearization& l) {
-                               return hp::LinearModel{l.lin->reduced, l.trim->aircraft};
+                               return hp::LinearModel{l.lin->reduced, l.aircraft};
                              })
       .def_property_readonly("trim_point", [](const hp::Linearization& l) { return l.trim; })
       .def_readonly("method", &hp::Linearization::method)
@@ -740,6 +807,7 @@ PYBIND11_MODULE(_core, m) {
         return out;
       });
   m.def("linearize", &hp::linearize_point);
+  m.def("linearize_operating_point", &hp::linearize_operating_point);
   m.def("linearization_json", &hp::linearization_json);
 
   py::class_<model::Environment>(m, "Environment")

@@ -105,7 +105,7 @@ def test_bad_sweep_and_array_arguments(case):
         heliwake.LinearModel.from_matrices(np.ones((2, 3)), np.ones((2, 1)))
     with pytest.raises(ValueError, match="^B"):
         heliwake.LinearModel.from_matrices(np.eye(2), np.ones((3, 1)))
-    with pytest.raises(ValueError, match="^trim_point"):
+    with pytest.raises(ValueError, match="^point"):
         heliwake.linearize("x")
     with pytest.raises(ValueError, match="^configs"):
         heliwake.study(case, "/nonexistent/x", configs="off,xx")

@@ -68,7 +68,7 @@ hl::LinearModel through_text(const hl::LinearModel& m) {
   return rp::linear_model_from_record(rp::Json::parse(rp::dump_json(rp::linear_model_record(m))));
 }
 
-std::string error_of(const rp::Json& record) {
+std::string record_error(const rp::Json& record) {
   try {
     (void)rp::linear_model_from_record(record, "f.json: reduced_model");
   } catch (const std::invalid_argument& e) {
@@ -148,27 +148,28 @@ TEST(LinearModelRecord, MalformedRecordsNameTheRecordAndTheKey) {
   const rp::Json good = rp::linear_model_record(two_time_scale(40.0));
   rp::Json j = good;
   j["A"][1] = rp::Json::array({1.0});
-  EXPECT_EQ(error_of(j), "f.json: reduced_model: \"A\": row 1 must have 7 entries");
+  EXPECT_EQ(record_error(j), "f.json: reduced_model: \"A\": row 1 must have 7 entries");
   j = good;
   j.erase("C");
-  EXPECT_EQ(error_of(j), "f.json: reduced_model: \"C\": missing");
+  EXPECT_EQ(record_error(j), "f.json: reduced_model: \"C\": missing");
   j = good;
   j["dimensions"]["states"] = -1;
-  EXPECT_EQ(error_of(j),
+  EXPECT_EQ(record_error(j),
             "f.json: reduced_model: \"dimensions.states\": must be a non-negative integer");
   j = good;
   j["x0"][0] = "fast";
-  EXPECT_EQ(error_of(j),
+  EXPECT_EQ(record_error(j),
             "f.json: reduced_model: \"x0\": expected a number or \"inf\"/\"-inf\"/\"nan\", got "
             "\"fast\"");
   j = good;
   j["state_amplitudes"] = rp::Json::array({1.0});
-  EXPECT_EQ(error_of(j), "f.json: reduced_model: \"state_amplitudes\": has 1 entries, expected 7");
+  EXPECT_EQ(record_error(j),
+            "f.json: reduced_model: \"state_amplitudes\": has 1 entries, expected 7");
   j = good;
   j["output_names"] = rp::Json::array({"y0"});
-  EXPECT_EQ(error_of(j),
+  EXPECT_EQ(record_error(j),
             "f.json: reduced_model: \"output_names\": has 1 entries, expected 3 (or none)");
-  EXPECT_EQ(error_of(rp::Json::array()), "f.json: reduced_model: is not a JSON object");
+  EXPECT_EQ(record_error(rp::Json::array()), "f.json: reduced_model: is not a JSON object");
 }
 
 TEST(AmplitudesRecord, FileOverridesKindsThenVariablesInFileUnits) {
