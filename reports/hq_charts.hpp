@@ -17,7 +17,7 @@
 
 #include "analysis/hq_levels.hpp"
 #include "reports/format.hpp"
-#include "reports/study.hpp"
+#include "reports/records.hpp"
 
 namespace heliwake::reports {
 

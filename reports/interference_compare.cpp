@@ -15,6 +15,7 @@
 
 #include "model/case_loader.hpp"
 #include "model/units.hpp"
+#include "reports/config_json.hpp"
 #include "reports/figures.hpp"
 #include "reports/files.hpp"
 #include "reports/interrupt.hpp"

@@ -11,7 +11,7 @@
 #include "model/units.hpp"
 #include "reports/format.hpp"
 #include "reports/interrupt.hpp"
-#include "reports/study.hpp"
+#include "reports/settings.hpp"
 #include "trim/trim.hpp"
 
 namespace heliwake::reports {

@@ -24,6 +24,7 @@
 #include "model/case_loader.hpp"
 #include "model/fp_check.hpp"
 #include "model/timing.hpp"
+#include "reports/config_json.hpp"
 #include "reports/files.hpp"
 #include "reports/interrupt.hpp"
 #include "reports/sha256.hpp"

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "reports/config_json.hpp"
 #include "reports/files.hpp"
 #include "reports/format.hpp"
 #include "reports/runner.hpp"
