@@ -19,6 +19,7 @@
 #include "model/evaluate.hpp"
 #include "model/json_reader.hpp"
 #include "model/point_loader.hpp"
+#include "reports/study.hpp"
 #include "reports/writers.hpp"
 #include "trim/trim.hpp"
 

@@ -1,9 +1,9 @@
 #pragma once
-// configs/<config>.json, the exchange format of a study (docs/formats.md §4): one configuration's
-// records (reports/records.hpp) with the settings and the case they were computed from, numbers
-// in shortest round-trip form so that reading a file back gives the records bitwise. Every
-// table, figure and the report are assembled from these files (reports/folder.hpp), in a single
-// run, with worker processes and in a merge of shards alike. Layer 4 of reports/
+// configs/<config>.json, the exchange format of a study (docs/formats.md §2.12): one
+// configuration's records (reports/records.hpp) with the settings and the case they were computed
+// from, numbers in shortest round-trip form so that reading a file back gives the records bitwise.
+// Every table, figure and the report are assembled from these files (reports/folder.hpp), in a
+// single run, with worker processes and in a merge of shards alike. Layer 4 of reports/
 // (docs/architecture.md): includes records.hpp and settings.hpp only.
 
 #include "reports/format.hpp"

@@ -11,6 +11,7 @@
 
 #include "analysis/sensitivity.hpp"
 #include "model/units.hpp"
+#include "reports/version.hpp"
 
 namespace heliwake::reports {
 

@@ -28,8 +28,8 @@
 #include <string>
 #include <vector>
 
+#include "reports/folder.hpp"
 #include "reports/study.hpp"
-#include "reports/writers.hpp"
 
 namespace heliwake::reports {
 

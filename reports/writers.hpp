@@ -1,24 +1,21 @@
 #pragma once
-// The files of a study folder (docs/formats.md is the full specification), assembled from the
-// configurations' results only, so that every byte except timing.json depends only on the inputs.
+// The table builders of a study folder (docs/formats.md is the full specification): the text of
+// one file each (trim.csv, eigenvalues.csv, ..., linear_models/*.json, trim.json), built from the
+// configurations' results only, so that every byte depends only on the inputs. Layer 5 of
+// reports/ (docs/architecture.md): includes records, settings and hq_charts (its Level columns);
+// the figures, report.md, study.json and the folder assembly (reports/folder.hpp) sit above.
 
-#include <filesystem>
 #include <memory>
 #include <string>
-#include <utility>
+#include <string_view>
 #include <vector>
 
 #include "reports/hq_charts.hpp"
-#include "reports/study.hpp"
+#include "reports/records.hpp"
+#include "reports/settings.hpp"
+#include "trim/trim.hpp"
 
 namespace heliwake::reports {
-
-/// Format tag and version of study.json.
-inline constexpr const char* kStudyFormat = "heliwake-study";
-inline constexpr int kStudyFormatVersion = 1;
-
-/// The heliwake version recorded in study.json.
-std::string heliwake_version();
 
 /// The results of a study, in settings.configs order.
 struct StudyData {
@@ -84,34 +81,5 @@ std::string wake_delay_csv(const StudyData& d);
 std::string linear_model_json(const StudyData& d, const ConfigResult& c, const PointRecord& p);
 /// File name (relative to the folder) of a point's linear model.
 std::string linear_model_file(const std::string& config, double speed_kt);
-std::string study_json(const StudyData& d, const std::vector<std::string>& files,
-                       const std::string& figures_note);
-
-struct FolderOptions {
-  bool figures = true;  ///< run gnuplot on the scripts (the scripts are always written)
-  int jobs = 1;         ///< processes at a time (table writers and gnuplot)
-  Progress progress;
-  /// --hq-boundaries (nullptr: none); assemble_study puts it into StudyData::hq.
-  std::shared_ptr<const HqInput> hq;
-};
-
-struct FolderSummary {
-  int failed_points = 0;  ///< trims that did not converge
-  int unlinearized = 0;   ///< converged trims without a linear model
-  /// One line per failed point, "<config> <speed> kt: <status>: <message>" (trim failures, then
-  /// "... : not linearized: ..."), in configuration and speed order.
-  std::vector<std::string> failures;
-  bool figures_rendered = false;
-  std::string figures_note;        ///< how the figures were (or can be) made
-  std::vector<std::string> files;  ///< written, relative to the folder, sorted
-  /// Wall times (s) of the assembly's phases and tasks, for timing.json only.
-  std::vector<std::pair<std::string, double>> phases_s, tasks_s;
-};
-
-/// Writes every file of the folder (configs/*.json are written by the computation, not here):
-/// tables, linear models, figure scripts and SVGs, report.md, and study.json last. Every file
-/// goes through write_atomic.
-FolderSummary write_study_folder(const std::filesystem::path& dir, const StudyData& d,
-                                 const FolderOptions& options = {});
 
 }  // namespace heliwake::reports

@@ -4,6 +4,8 @@
 // refuses files of other settings, another case or another configuration, and
 // clean_study_folder removes what a run rewrites and nothing else.
 
+#include "reports/folder.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -1,0 +1,55 @@
+#pragma once
+// The folder of a study: every file written (configs/*.json are written by the computation, not
+// here) from the configurations' results only, so that every byte except timing.json depends
+// only on the inputs -- the tables (reports/writers.hpp), the linear models, the figures
+// (reports/figures.hpp), report.md (reports/report.hpp) and study.json last. Layer 7 of reports/
+// (docs/architecture.md): includes everything below it, nothing of the runner above.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "reports/hq_charts.hpp"
+#include "reports/study.hpp"
+#include "reports/writers.hpp"
+
+namespace heliwake::reports {
+
+/// Format tag and version of study.json.
+inline constexpr const char* kStudyFormat = "heliwake-study";
+inline constexpr int kStudyFormatVersion = 1;
+
+/// study.json (docs/formats.md §2.11): settings, case, summary, the files and every result.
+std::string study_json(const StudyData& d, const std::vector<std::string>& files,
+                       const std::string& figures_note);
+
+struct FolderOptions {
+  bool figures = true;  ///< run gnuplot on the scripts (the scripts are always written)
+  int jobs = 1;         ///< processes at a time (table writers and gnuplot)
+  Progress progress;
+  /// --hq-boundaries (nullptr: none); assemble_study puts it into StudyData::hq.
+  std::shared_ptr<const HqInput> hq;
+};
+
+struct FolderSummary {
+  int failed_points = 0;  ///< trims that did not converge
+  int unlinearized = 0;   ///< converged trims without a linear model
+  /// One line per failed point, "<config> <speed> kt: <status>: <message>" (trim failures, then
+  /// "... : not linearized: ..."), in configuration and speed order.
+  std::vector<std::string> failures;
+  bool figures_rendered = false;
+  std::string figures_note;        ///< how the figures were (or can be) made
+  std::vector<std::string> files;  ///< written, relative to the folder, sorted
+  /// Wall times (s) of the assembly's phases and tasks, for timing.json only.
+  std::vector<std::pair<std::string, double>> phases_s, tasks_s;
+};
+
+/// Writes every file of the folder (configs/*.json are written by the computation, not here):
+/// tables, linear models, figure scripts and SVGs, report.md, and study.json last. Every file
+/// goes through write_atomic.
+FolderSummary write_study_folder(const std::filesystem::path& dir, const StudyData& d,
+                                 const FolderOptions& options = {});
+
+}  // namespace heliwake::reports
