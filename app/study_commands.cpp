@@ -18,6 +18,7 @@
 #include "reports/interrupt.hpp"
 #include "reports/load.hpp"
 #include "reports/runner.hpp"
+#include "reports/shards.hpp"
 
 namespace heliwake::app {
 

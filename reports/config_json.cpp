@@ -322,6 +322,10 @@ PointRecord point_from(const Json& j) {
 
 }  // namespace
 
+std::filesystem::path config_file(const std::filesystem::path& dir, const std::string& config) {
+  return dir / "configs" / (config + ".json");
+}
+
 // ---- serialisation ---------------------------------------------------------------------------
 
 Json config_to_json(const ConfigResult& r, const StudySettings& settings, const CaseInfo& info) {

@@ -6,6 +6,9 @@
 // single run, with worker processes and in a merge of shards alike. Layer 4 of reports/
 // (docs/architecture.md): includes records.hpp and settings.hpp only.
 
+#include <filesystem>
+#include <string>
+
 #include "reports/format.hpp"
 #include "reports/records.hpp"
 #include "reports/settings.hpp"
@@ -16,5 +19,8 @@ namespace heliwake::reports {
 Json config_to_json(const ConfigResult& r, const StudySettings& settings, const CaseInfo& info);
 /// Inverse of config_to_json (throws std::invalid_argument / nlohmann exceptions on bad input).
 ConfigResult config_from_json(const Json& j);
+
+/// configs/<config>.json in the study folder `dir`.
+std::filesystem::path config_file(const std::filesystem::path& dir, const std::string& config);
 
 }  // namespace heliwake::reports

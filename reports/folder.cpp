@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "reports/config_json.hpp"
 #include "reports/figures.hpp"
 #include "reports/files.hpp"
 #include "reports/interrupt.hpp"
@@ -30,6 +31,30 @@ Json modes_summary(const std::vector<ModeRecord>& modes) {
                  {"wn_rad_s", json_number(m.wn_rad_s)},
                  {"damping", json_number(m.damping)}});
   return a;
+}
+
+bool has_suffix(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+void remove_matching(const fs::path& folder, const std::vector<std::string>& suffixes) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return;
+  std::vector<fs::path> victims;
+  for (const auto& e : fs::directory_iterator(folder, ec))
+    if (e.is_regular_file())
+      for (const auto& s : suffixes)
+        if (has_suffix(e.path().filename().string(), s)) victims.push_back(e.path());
+  for (const auto& v : victims) fs::remove(v, ec);
+}
+
+/// Removes the regular files `folder`/NAME of `names`: exact names, so that a user's
+/// draft_report.md or old_trim.csv beside a study's report.md and trim.csv is kept.
+void remove_named(const fs::path& folder, const std::vector<std::string>& names) {
+  std::error_code ec;
+  for (const auto& n : names)
+    if (fs::is_regular_file(folder / n, ec)) fs::remove(folder / n, ec);
 }
 
 }  // namespace
@@ -302,6 +327,53 @@ FolderSummary write_study_folder(const fs::path& dir, const StudyData& d,
   summary.phases_s.emplace_back("report.md and study.json", since(t0));
   summary.files = files;
   return summary;
+}
+
+void clean_study_folder(const fs::path& dir) {
+  remove_stale_partials(dir);
+  remove_named(dir, {"study.json", "shard.json", "timing.json", "trim.csv", "eigenvalues.csv",
+                     "rootlocus.csv", "bode.csv", "time_response.csv", "stability.csv",
+                     "stability.md", "component_loads.csv", "wake_geometry.csv", "derivatives.csv",
+                     "sensitivity.csv", "handling_qualities.csv", "wake_delay.csv", "report.md"});
+  remove_matching(dir / "configs", {".json", ".cbor"});
+  remove_matching(dir / "linear_models", {".json"});
+  remove_matching(dir / "figures", {".gp", ".svg", ".dat"});
+}
+
+FolderSummary assemble_study(const fs::path& dir, const StudySettings& settings,
+                             const CaseInfo& info, const FolderOptions& options,
+                             std::map<std::string, ConfigResult>* loaded) {
+  StudyData d;
+  d.settings = settings;
+  d.case_info = info;
+  d.hq = options.hq;
+  const std::string expected = dump_json(settings_to_json(settings));
+  for (const auto& config : settings.configs) {
+    if (loaded != nullptr) {
+      const auto it = loaded->find(config);
+      if (it != loaded->end()) {
+        d.configs.push_back(std::move(it->second));
+        continue;
+      }
+    }
+    const fs::path file = config_file(dir, config);
+    Json j;
+    try {
+      j = Json::parse(read_text(file));
+    } catch (const Json::exception& e) {
+      throw std::invalid_argument(file.string() + ": not valid JSON (" + e.what() + ")");
+    }
+    if (dump_json(j.at("settings")) != expected)
+      throw std::invalid_argument(file.string() + ": computed with other settings");
+    if (j.at("case").at("sha256").get<std::string>() != info.sha256)
+      throw std::invalid_argument(file.string() + ": computed from another case file (SHA-256 " +
+                                  j.at("case").at("sha256").get<std::string>() + ")");
+    d.configs.push_back(config_from_json(j));
+    if (d.configs.back().config != config)
+      throw std::invalid_argument(file.string() + ": holds configuration '" +
+                                  d.configs.back().config + "'");
+  }
+  return write_study_folder(dir, d, options);
 }
 
 }  // namespace heliwake::reports

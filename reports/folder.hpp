@@ -3,9 +3,11 @@
 // here) from the configurations' results only, so that every byte except timing.json depends
 // only on the inputs -- the tables (reports/writers.hpp), the linear models, the figures
 // (reports/figures.hpp), report.md (reports/report.hpp) and study.json last. Layer 7 of reports/
-// (docs/architecture.md): includes everything below it, nothing of the runner above.
+// (docs/architecture.md): includes everything below it, nothing of the runner above. Also:
+// assemble_study (the folder from configs/*.json) and clean_study_folder.
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -51,5 +53,19 @@ struct FolderSummary {
 /// goes through write_atomic.
 FolderSummary write_study_folder(const std::filesystem::path& dir, const StudyData& d,
                                  const FolderOptions& options = {});
+
+/// Reads configs/<config>.json of every configuration of `settings` from `dir` and writes the
+/// study folder. Throws std::invalid_argument if a file is missing or belongs to other settings
+/// or another case file. A configuration found in `loaded` (moved from it) is taken from there
+/// instead of its file: only for results read back from the exchange format (config_from_json of
+/// what configs/<config>.json holds), so the folder's bytes are the same either way.
+FolderSummary assemble_study(const std::filesystem::path& dir, const StudySettings& settings,
+                             const CaseInfo& info, const FolderOptions& options,
+                             std::map<std::string, ConfigResult>* loaded = nullptr);
+
+/// Removes what an earlier run left in `dir` that this run rewrites: stale *.partial files,
+/// study.json, shard.json, timing.json, the top-level tables and report, configs/*.json,
+/// linear_models/*.json, figures/*.gp, *.dat and *.svg. Nothing else is touched.
+void clean_study_folder(const std::filesystem::path& dir);
 
 }  // namespace heliwake::reports

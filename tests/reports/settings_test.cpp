@@ -20,6 +20,7 @@
 #include "model/units.hpp"
 #include "reports/format.hpp"
 #include "reports/runner.hpp"
+#include "reports/shards.hpp"
 #include "reports/study.hpp"
 
 namespace heliwake::test::settings_unit {
