@@ -38,7 +38,7 @@ FigureSet write_figures(const std::filesystem::path& dir, const StudyData& d, bo
                         int jobs = 1);
 
 // write_figures in pieces, so the assembly can render while it writes the tables
-// (reports/writers.cpp): write_figure_sources, then run_pool(render_tasks), then finish_figures
+// (reports/folder.cpp): write_figure_sources, then run_pool(render_tasks), then finish_figures
 // with the tasks' exit statuses (or note_not_rendered without rendering).
 
 /// Writes figures/*.gp and *.dat; returns the files written (relative to the folder).

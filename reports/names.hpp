@@ -1,5 +1,6 @@
 #pragma once
-// Names of the model's states and controls as std::string (study.cpp, writers.cpp).
+// Names of the model's states and controls as std::string (study.cpp, records.cpp, writers.cpp,
+// result_json.cpp, folder.cpp).
 
 #include <cstddef>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// A small pool for the assembly of a study folder (reports/writers.cpp): independent tasks, each
+// A small pool for the assembly of a study folder (reports/folder.cpp): independent tasks, each
 // a C++ function or an external program (gnuplot), longest first. Programs run in child
 // processes (posix_spawnp), up to `jobs` at a time; C++ tasks run in this process, one at a time
 // on the calling thread, with up to jobs - 1 programs beside them that a second thread starts and

@@ -1,5 +1,6 @@
 #pragma once
-// Progress output of the study runs (runner.cpp, interference_compare.cpp).
+// Progress output of the study runs (runner.cpp, units.cpp, workers.cpp, shards.cpp,
+// interference_compare.cpp).
 
 #include <unistd.h>
 

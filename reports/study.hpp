@@ -40,7 +40,7 @@ using Progress = std::function<void(const std::string&)>;
 ConfigResult run_config(const model::Aircraft& aircraft, const StudySettings& settings,
                         const std::string& config, const Progress& progress = {});
 
-// run_config in pieces, for finer units of work (reports/runner.cpp): run_config equals
+// run_config in pieces, for finer units of work (reports/units.hpp): run_config equals
 // run_config_sweep, then run_config_locus at every detail speed (not for "off") appended to
 // loci/stability, with start trims from locus_start_trims. Each piece depends only on its
 // arguments (fresh Trimmers inside), so the pieces may run in any process and order.

@@ -19,7 +19,6 @@
 #include "reports/config_json.hpp"
 #include "reports/files.hpp"
 #include "reports/format.hpp"
-#include "reports/runner.hpp"
 #include "reports/synthetic_study.hpp"
 #include "reports/writers.hpp"
 

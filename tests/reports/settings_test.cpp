@@ -1,13 +1,13 @@
-// In-process tests of a study's settings and work split (reports/study.hpp, runner.hpp): the
+// In-process tests of a study's settings and work split (reports/settings.hpp, shards.hpp): the
 // configuration list and its errors, each configuration's activation, the detail and doublet
 // speeds make_settings derives from a sweep, the settings' JSON round trip (and the form of
 // folders written before --altitude-m), the interference overrides, and the shards: K of N
 // partition the configurations exactly, in order, and "K/N" is parsed strictly.
 //
-// Not testable as it is: the finer split into units (reports/runner.cpp plan_units: one sweep
-// unit per configuration, one locus unit per wake-on configuration and detail speed, longest
-// first) is file-local; only its effect (byte-identical folders for any --jobs) is tested, end
-// to end in study_cli_test.cpp.
+// The finer split into units (reports/units.hpp plan_units) is tested in units_test.cpp; its
+// effect (byte-identical folders for any --jobs) end to end in study_cli_test.cpp.
+
+#include "reports/settings.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,9 +19,7 @@
 #include "model/aircraft.hpp"
 #include "model/units.hpp"
 #include "reports/format.hpp"
-#include "reports/runner.hpp"
 #include "reports/shards.hpp"
-#include "reports/study.hpp"
 
 namespace heliwake::test::settings_unit {
 
