@@ -1,5 +1,6 @@
 #include "reports/shards.hpp"
 
+#include <chrono>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -14,7 +15,12 @@
 
 namespace heliwake::reports {
 
+namespace {
+
 namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
 
 Json shard_json(const StudySettings& settings, const CaseInfo& info, int k, int n,
                 const std::vector<std::string>& configs) {

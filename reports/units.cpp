@@ -6,7 +6,11 @@
 
 namespace heliwake::reports {
 
+namespace {
+
 namespace fs = std::filesystem;
+
+}  // namespace
 
 std::string unit_name(const StudySettings& s, const Unit& u) {
   return u.locus < 0 ? u.config + "/sweep"
