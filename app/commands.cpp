@@ -17,6 +17,7 @@
 #include "model/json_reader.hpp"
 #include "model/point_loader.hpp"
 #include "reports/point_documents.hpp"
+#include "reports/study.hpp"
 #include "reports/writers.hpp"
 #include "trim/continuation.hpp"
 #include "trim/trim.hpp"

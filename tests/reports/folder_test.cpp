@@ -4,6 +4,8 @@
 // refuses files of other settings, another case or another configuration, and
 // clean_study_folder removes what a run rewrites and nothing else.
 
+#include "reports/folder.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,9 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "reports/config_json.hpp"
 #include "reports/files.hpp"
 #include "reports/format.hpp"
-#include "reports/runner.hpp"
 #include "reports/synthetic_study.hpp"
 #include "reports/writers.hpp"
 
