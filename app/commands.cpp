@@ -106,13 +106,10 @@ int run_trim(const std::string& case_path, const std::string& speeds_text,
   for (std::size_t i = 0; i < results.size(); ++i)
     records.push_back(reports::point_from_trim(ac, speeds[i], results[i]));
   std::vector<reports::TrimRow> rows;
-  std::vector<reports::TrimJsonPoint> json_points;
   int failed = 0;
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
     rows.push_back({&records[i], config, climb_deg, betas[i], turn_rate_deg_s, altitude_m});
-    json_points.push_back(
-        {&r, speeds[i], config, climb_deg, betas[i], turn_rate_deg_s, altitude_m});
     if (verbose)
       std::cerr << "trim " << speeds[i] << " kt"
                 << (sideslips.size() > 1 ? ", sideslip " + model::format_value(betas[i]) + " deg"
@@ -131,8 +128,7 @@ int run_trim(const std::string& case_path, const std::string& speeds_text,
     std::cout << csv;
   } else {
     write_atomic(std::filesystem::path(out_dir) / "trim.csv", csv);
-    write_atomic(std::filesystem::path(out_dir) / "trim.json",
-                 reports::trim_json(case_path, json_points));
+    write_atomic(std::filesystem::path(out_dir) / "trim.json", reports::trim_json(case_path, rows));
   }
   return failed > 0 ? 1 : 0;
 }

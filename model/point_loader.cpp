@@ -141,6 +141,40 @@ std::string selector_text(const PointSelector& s) {
   return t;
 }
 
+// One trim point record (reports::trim_point_record: a point of trim.json, the trim_point of a
+// linear model file; docs/formats.md §5): a point that did not converge is refused; its state and
+// controls by bare name (SI, radians); the activation from "wake_activation" when the record has
+// it (exact fractions), else from "config". `at` says which trim in the message (" at 40 kt").
+void read_trim_point(JsonReader& reader, JsonReader::Object& p, const nlohmann::json& raw,
+                     const std::string& at, OperatingPoint& pt) {
+  if (p.has("converged") && raw["converged"] == false) {
+    (void)p.keys();
+    const std::string status = raw.value("status", std::string("unknown status"));
+    reader.error(p.path("converged"), "false",
+                 "the trim" + at + " did not converge (" + status + "): no trim point to load");
+    return;
+  }
+  {
+    auto st = p.object("state");
+    read_si(reader, st, kStateTable, pt.x.data());
+  }
+  {
+    auto ct = p.object("controls");
+    read_si(reader, ct, kControlTable, pt.u.data());
+  }
+  if (p.has("wake_activation")) {
+    auto w = p.object("wake_activation");
+    for (int k = 0; k < kWakeTargetCount; ++k)
+      pt.activation.a[static_cast<std::size_t>(k)] =
+          w.number(kWakeTargetNames[static_cast<std::size_t>(k)], JsonReader::between(0, 1));
+    (void)p.string("config");
+  } else {
+    const std::string config = p.string("config");
+    pt.activation = config_activation(reader, p.path("config"), config);
+  }
+  (void)p.keys();  // the trim's diagnostics (residuals, loads, ...) are not part of a point
+}
+
 // trim.json of `heliwake trim`: the selected point (docs/formats.md §5).
 void load_trim_points(JsonReader& reader, const nlohmann::json& doc, const PointSelector& select,
                       OperatingPoint& pt) {
@@ -214,32 +248,14 @@ void load_trim_points(JsonReader& reader, const nlohmann::json& doc, const Point
     return;
   }
   JsonReader::Object p(reader, &points[chosen], base);
-  if (p.has("converged") && points[chosen]["converged"] == false) {
-    (void)p.keys();
-    const std::string status = points[chosen].value("status", std::string("unknown status"));
-    reader.error(p.path("converged"), "false",
-                 "the trim at " + format_value(speeds[chosen]) + " kt did not converge (" + status +
-                     "): no trim point to load");
-    return;
-  }
-  {
-    auto st = p.object("state");
-    read_si(reader, st, kStateTable, pt.x.data());
-  }
-  {
-    auto ct = p.object("controls");
-    read_si(reader, ct, kControlTable, pt.u.data());
-  }
-  const std::string config = p.string("config");
-  pt.activation = config_activation(reader, p.path("config"), config);
-  (void)p.keys();  // the trim's diagnostics (residuals, loads, ...) are not part of a point
+  read_trim_point(reader, p, points[chosen], " at " + format_value(speeds[chosen]) + " kt", pt);
 }
 
 // linear_models/*.json of a study: its trim point (docs/formats.md §2.10).
 void load_linear_model_point(JsonReader& reader, const nlohmann::json& doc,
                              const PointSelector& select, OperatingPoint& pt) {
   auto root = reader.root(doc);
-  root.integer("format_version", 1, 1);
+  const int version = root.integer("format_version", 1, 2);
   if (!select.empty()) {
     (void)root.keys();
     reader.error("(root)", "",
@@ -249,6 +265,11 @@ void load_linear_model_point(JsonReader& reader, const nlohmann::json& doc,
   auto t = root.object("trim_point");
   (void)root.keys();
   if (!t.valid()) return;
+  if (version >= 2) {  // the trim point record, as in trim.json
+    read_trim_point(reader, t, doc["trim_point"], "", pt);
+    return;
+  }
+  // Version 1 (heliwake before the one trim-point record): "states", the activation by target.
   if (t.has("converged") && doc["trim_point"]["converged"] == false) {
     (void)t.keys();
     reader.error(t.path("converged"), "false", "the trim did not converge: no trim point to load");
@@ -270,6 +291,22 @@ void load_linear_model_point(JsonReader& reader, const nlohmann::json& doc,
   }
   (void)t.keys();  // units, airspeed, density: implied by the state
 }
+// The document of `heliwake linearize` (format_version 2): its operating_point, a trim point
+// record (docs/linearization.md §7).
+void load_linearization_point(JsonReader& reader, const nlohmann::json& doc,
+                              const PointSelector& select, OperatingPoint& pt) {
+  auto root = reader.root(doc);
+  root.integer("format_version", 2, 2);
+  if (!select.empty()) {
+    (void)root.keys();
+    reader.error("(root)", "",
+                 selector_text(select) + ": a linearization holds one point; give no selector");
+    return;
+  }
+  auto op = root.object("operating_point");
+  (void)root.keys();
+  if (op.valid()) read_trim_point(reader, op, doc["operating_point"], "", pt);
+}
 }  // namespace
 
 OperatingPoint load_point(const std::string& path, const PointSelector& select) {
@@ -279,6 +316,11 @@ OperatingPoint load_point(const std::string& path, const PointSelector& select) 
   OperatingPoint pt;
   if (doc.is_object() && doc.contains("format") && doc["format"] == "heliwake-linear-model") {
     load_linear_model_point(reader, doc, select, pt);
+    if (!errors.empty()) throw InputError(errors);
+    return pt;
+  }
+  if (doc.is_object() && doc.contains("format") && doc["format"] == "heliwake-linearization") {
+    load_linearization_point(reader, doc, select, pt);
     if (!errors.empty()) throw InputError(errors);
     return pt;
   }

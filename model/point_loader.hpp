@@ -1,13 +1,17 @@
 #pragma once
 // Point files: one model::OperatingPoint (state, controls, environment, wake activation) for
-// `heliwake eval` and `heliwake wake`. Three formats, told apart by their structure
+// `heliwake eval` and `heliwake wake`. Four formats, told apart by their structure
 // (docs/formats.md §5):
 //  - a point file (cases/points/*.json): field names carry their unit: angles `_deg` or `_rad`,
 //    rates `_deg_s` or `_rad_s`, velocities `_m_s`, positions `_m`, inflow ratios bare; missing
 //    states are zero;
 //  - trim.json of `heliwake trim` (a `points` array): each point's `state` and `controls` by
 //    bare name in SI units and radians, the activation from its `config`; one point is selected;
-//  - a study's linear_models/*.json (`format` "heliwake-linear-model"): its `trim_point`.
+//  - a study's linear_models/*.json (`format` "heliwake-linear-model"): its `trim_point`;
+//  - the document of `heliwake linearize` (`format` "heliwake-linearization"): its
+//    `operating_point`.
+// trim.json's points, the trim_point and the operating_point are one record (reports::
+// trim_point_record) read by one reader.
 // The environment of an output point is the default one (ISA at the altitude -z, no wind, no
 // temperature offset), which is what `trim` and `study` trim in.
 

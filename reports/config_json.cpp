@@ -6,77 +6,34 @@
 #include <vector>
 
 #include "reports/json_arrays.hpp"
+#include "reports/linear_record.hpp"
+#include "reports/point_record.hpp"
 
 namespace heliwake::reports {
 
 namespace {
 
 constexpr const char* kConfigFormat = "heliwake-study-config";
-constexpr int kConfigFormatVersion = 1;
+constexpr int kConfigFormatVersion = 2;  // 2: the linear-model and mode records
 
 // ---- the records as JSON ---------------------------------------------------------------------
 
-Json model_json(const linearize::LinearModel& m) {
-  Json j;
-  j["state_names"] = m.states.names();
-  j["state_units"] = m.states.units();
-  j["input_names"] = m.inputs.names();
-  j["input_units"] = m.inputs.units();
-  j["A"] = matrix_json(m.A);
-  j["B"] = matrix_json(m.B);
-  j["x0"] = eigen_vector_json(m.x0);
-  j["u0"] = eigen_vector_json(m.u0);
-  j["method"] = m.method;
-  return j;
-}
+// The linear models and the modes are their one record (linear_record.hpp, point_record.hpp).
+Json model_json(const linearize::LinearModel& m) { return linear_model_record(m); }
 
 linearize::LinearModel model_from(const Json& j) {
-  linearize::LinearModel m;
-  m.states = linearize::Layout::from_names(j.at("state_names").get<std::vector<std::string>>(),
-                                           j.at("state_units").get<std::vector<std::string>>(),
-                                           /*controls=*/false, "config file model");
-  m.inputs = linearize::Layout::from_names(j.at("input_names").get<std::vector<std::string>>(),
-                                           j.at("input_units").get<std::vector<std::string>>(),
-                                           /*controls=*/true, "config file model");
-  m.A = matrix_from(j.at("A"));
-  m.B = matrix_from(j.at("B"));
-  m.x0 = eigen_vector_from(j.at("x0"));
-  m.u0 = eigen_vector_from(j.at("u0"));
-  m.method = j.at("method").get<std::string>();
-  // y = x: C = I, D = 0, outputs named as the states.
-  m.C = Eigen::MatrixXd::Identity(m.A.rows(), m.A.rows());
-  m.D = Eigen::MatrixXd::Zero(m.A.rows(), m.B.cols());
-  m.outputs = m.states;
-  linearize::validate(m);
-  return m;
+  return linear_model_from_record(j, "config file model");
 }
 
 Json modes_json(const std::vector<ModeRecord>& modes) {
   Json a = Json::array();
-  for (const auto& m : modes)
-    a.push_back(Json{{"real", json_number(m.real)},
-                     {"imag", json_number(m.imag)},
-                     {"wn_rad_s", json_number(m.wn_rad_s)},
-                     {"damping", json_number(m.damping)},
-                     {"step_label", m.step_label},
-                     {"branch", m.branch},
-                     {"label", m.label}});
+  for (const auto& m : modes) a.push_back(mode_record(m));
   return a;
 }
 
 std::vector<ModeRecord> modes_from(const Json& j) {
   std::vector<ModeRecord> out;
-  for (const auto& e : j) {
-    ModeRecord m;
-    m.real = number_from_json(e.at("real"));
-    m.imag = number_from_json(e.at("imag"));
-    m.wn_rad_s = number_from_json(e.at("wn_rad_s"));
-    m.damping = number_from_json(e.at("damping"));
-    m.step_label = e.at("step_label").get<std::string>();
-    m.branch = e.at("branch").get<int>();
-    m.label = e.at("label").get<std::string>();
-    out.push_back(std::move(m));
-  }
+  for (const auto& e : j) out.push_back(mode_from_record(e));
   return out;
 }
 
@@ -139,6 +96,8 @@ Json point_json(const PointRecord& p) {
                                         l.moment_B.y(), l.moment_B.z()}));
   j["loads"] = loads;
   j["factor"] = vector_json(p.factor.data(), p.factor.size());
+  j["component_factor"] = vector_json(p.component_factor.data(), p.component_factor.size());
+  j["activation"] = vector_json(p.activation.data(), p.activation.size());
   Json induced = Json::array();
   for (const auto& v : p.induced_B) induced.push_back(eigen_vector_json(v));
   j["induced_B"] = induced;
@@ -243,6 +202,11 @@ PointRecord point_from(const Json& j) {
   }
   const auto factor = vector_from(j.at("factor"));
   for (std::size_t k = 0; k < p.factor.size(); ++k) p.factor[k] = factor.at(k);
+  const auto component_factor = vector_from(j.at("component_factor"));
+  for (std::size_t k = 0; k < p.component_factor.size(); ++k)
+    p.component_factor[k] = component_factor.at(k);
+  const auto activation = vector_from(j.at("activation"));
+  for (std::size_t k = 0; k < p.activation.size(); ++k) p.activation[k] = activation.at(k);
   for (std::size_t k = 0; k < p.induced_B.size(); ++k) {
     const auto v = vector_from(j.at("induced_B").at(k));
     p.induced_B[k] = model::Vec3(v.at(0), v.at(1), v.at(2));

@@ -9,6 +9,7 @@
 #include "reports/files.hpp"
 #include "reports/interrupt.hpp"
 #include "reports/names.hpp"
+#include "reports/point_record.hpp"
 #include "reports/pool.hpp"
 #include "reports/report.hpp"
 #include "reports/result_json.hpp"
@@ -22,14 +23,7 @@ namespace fs = std::filesystem;
 
 Json modes_summary(const std::vector<ModeRecord>& modes) {
   Json a = Json::array();
-  for (const auto& m : modes)
-    a.push_back({{"branch", m.branch},
-                 {"label", m.label},
-                 {"step_label", m.step_label},
-                 {"real", json_number(m.real)},
-                 {"imag", json_number(m.imag)},
-                 {"wn_rad_s", json_number(m.wn_rad_s)},
-                 {"damping", json_number(m.damping)}});
+  for (const auto& m : modes) a.push_back(mode_record(m));
   return a;
 }
 
@@ -101,26 +95,8 @@ std::string study_json(const StudyData& d, const std::vector<std::string>& files
     for (const auto& p : c.points) {
       Json pj;
       pj["speed_kt"] = json_number(p.speed_kt);
-      Json residuals = Json::object();
-      for (std::size_t k = 0; k < p.residual_names.size() && k < p.residuals.size(); ++k)
-        residuals[p.residual_names[k]] = json_number(p.residuals[k]);
-      pj["trim"] = {{"converged", p.converged},
-                    {"status", p.status},
-                    {"message", p.message},
-                    {"iterations", p.iterations},
-                    {"attempts", p.attempts},
-                    {"evaluations", p.evaluations},
-                    {"scaled_residual", json_number(p.scaled_residual)},
-                    {"residuals", residuals},
-                    {"states", named(p.x.data(), model::kStateCount, true)},
-                    {"controls", named(p.u.data(), model::kControlCount, false)},
-                    {"airspeed_m_s", json_number(p.airspeed_m_s)},
-                    {"density_kg_m3", json_number(p.density_kg_m3)},
-                    {"main_rotor_thrust_n", json_number(p.main_rotor_thrust_n)},
-                    {"main_rotor_power_w", json_number(p.main_rotor_power_w)},
-                    {"tail_rotor_thrust_n", json_number(p.tail_rotor_thrust_n)},
-                    {"tail_rotor_power_w", json_number(p.tail_rotor_power_w)},
-                    {"total_power_w", json_number(p.total_power_w)}};
+      pj["trim"] = trim_point_record(p, {c.config, d.settings.climb_deg, d.settings.sideslip_deg,
+                                         d.settings.turn_rate_deg_s, d.settings.altitude_m});
       Json factors = Json::object();
       for (int k = 0; k < model::kWakeTargetCount; ++k)
         factors[model::kWakeTargetNames[static_cast<std::size_t>(k)]] =

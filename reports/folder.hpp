@@ -21,7 +21,7 @@ namespace heliwake::reports {
 
 /// Format tag and version of study.json.
 inline constexpr const char* kStudyFormat = "heliwake-study";
-inline constexpr int kStudyFormatVersion = 1;
+inline constexpr int kStudyFormatVersion = 2;  // 2: one trim-point, mode and linear-model record
 
 /// study.json (docs/formats.md §2.11): settings, case, summary, the files and every result.
 std::string study_json(const StudyData& d, const std::vector<std::string>& files,

@@ -2,6 +2,8 @@
 
 #include "model/units.hpp"
 #include "reports/linear_record.hpp"
+#include "reports/point_record.hpp"
+#include "reports/study.hpp"
 
 namespace heliwake::reports {
 
@@ -9,6 +11,12 @@ namespace {
 
 Json body_vector(const model::Vec3& v) {
   return Json::array({json_number(v.x()), json_number(v.y()), json_number(v.z())});
+}
+
+/// The record's context of a single-point command: its --wake text and the trim's condition.
+TrimPointContext context_of(const std::string& wake, const trim::FlightCondition& c) {
+  return {wake, c.flight_path_rad * kRad2Deg, c.sideslip_rad * kRad2Deg,
+          c.turn_rate_rad_s * kRad2Deg, c.altitude_m};
 }
 
 Json number_list(const std::vector<double>& v) {
@@ -24,40 +32,17 @@ Json linearization_document(const LinearizationRequest& request, const model::Ai
                             const linearize::HelicopterLinearization& lin) {
   Json j;
   j["format"] = "heliwake-linearization";
-  j["format_version"] = 1;
+  j["format_version"] = 2;  // 2: the operating point is the trim point record
   j["case"] = request.case_path;
   j["aircraft"] = aircraft.name;
 
-  // Operating point: the trim and the frozen environment of the perturbation.
+  // Operating point: the trim point record and the frozen environment of the perturbation.
   Json& op = j["operating_point"];
-  op["speed_kt"] = json_number(request.speed_kt);
-  op["airspeed_m_s"] = json_number(trim.condition.airspeed_m_s);
-  op["flight_path_deg"] = json_number(trim.condition.flight_path_rad * kRad2Deg);
-  op["sideslip_deg"] = json_number(trim.condition.sideslip_rad * kRad2Deg);
-  op["turn_rate_deg_s"] = json_number(trim.condition.turn_rate_rad_s * kRad2Deg);
-  op["altitude_m"] = json_number(trim.condition.altitude_m);
-  op["wake"] = request.wake;
-  Json& act = op["wake_activation"];
-  for (int k = 0; k < model::kWakeTargetCount; ++k)
-    act[model::kWakeTargetNames[static_cast<std::size_t>(k)]] =
-        json_number(trim.activation.a[static_cast<std::size_t>(k)]);
-  op["density_kg_m3"] = json_number(lin.environment.density_kg_m3);
+  op = trim_point_record(point_from_trim(aircraft, request.speed_kt, trim),
+                         context_of(request.wake, trim.condition));
   op["wind_body_m_s"] = body_vector(lin.environment.wind_B);
-  Json& states = op["states"];
-  for (int i = 0; i < model::kStateCount; ++i)
-    states[std::string(model::kStateTable[static_cast<std::size_t>(i)].name)] =
-        json_number(trim.x[i]);
-  Json& controls = op["controls"];
-  for (int k = 0; k < model::kControlCount; ++k)
-    controls[std::string(model::kControlTable[static_cast<std::size_t>(k)].name)] =
-        json_number(trim.u[k]);
-  op["trim"] = {{"converged", trim.converged},
-                {"status", std::string(trim::to_string(trim.status))},
-                {"iterations", trim.iterations},
-                {"attempts", trim.attempts},
-                {"evaluations", trim.evaluations},
-                {"scaled_residual", json_number(trim.scaled_residual)},
-                {"continuation_kt", number_list(request.continuation_kt)}};
+  op["frozen_density_kg_m3"] = json_number(lin.environment.density_kg_m3);
+  op["continuation_kt"] = number_list(request.continuation_kt);
 
   // How the Jacobians were obtained.
   // `auto` is the region method with amplitudes from the nonlinear doublet responses.
@@ -231,25 +216,6 @@ std::string display_column_name(int state) {
   return std::string(model::kStateTable[static_cast<std::size_t>(state)].name) + suffix;
 }
 
-Json mode_record(const analysis::Mode& m, const std::vector<std::string>& names) {
-  Json participation = Json::object();
-  for (std::size_t i = 0; i < names.size(); ++i)
-    participation[names[i]] = json_number(m.participation[static_cast<Eigen::Index>(i)]);
-  return {{"real", json_number(m.real)},
-          {"imag", json_number(m.imag)},
-          {"wn_rad_s", json_number(m.wn_rad_s)},
-          {"damping", json_number(m.zeta)},
-          {"label", m.label},
-          {"label_confidence", json_number(m.label_confidence)},
-          {"period_s", json_number(m.period_s)},
-          {"t_half_s", json_number(m.t_half_s)},
-          {"t_double_s", json_number(m.t_double_s)},
-          {"longitudinal_share", json_number(m.longitudinal_share)},
-          {"lateral_share", json_number(m.lateral_share)},
-          {"rotor_share", json_number(m.rotor_share)},
-          {"participation", participation}};
-}
-
 namespace {
 
 Json mode_list(const analysis::ModalAnalysis& modes) {
@@ -315,30 +281,13 @@ Json analysis_document(const AnalysisRequest& request, const model::Aircraft& ai
                        const trim::TrimResult& trim, const analysis::PointAnalysis& a) {
   Json j;
   j["format"] = "heliwake-analysis";
-  j["format_version"] = 2;  // 2: a mode's damping is "damping" (was "zeta"), as in every file
+  j["format_version"] = 2;  // 2: the mode and trim point records
   j["case"] = request.case_path;
   j["aircraft"] = aircraft.name;
 
-  // Operating point.
-  Json& op = j["operating_point"];
-  op["speed_kt"] = json_number(request.speed_kt);
-  op["airspeed_m_s"] = json_number(trim.condition.airspeed_m_s);
-  op["altitude_m"] = json_number(trim.condition.altitude_m);
-  op["wake"] = request.wake;
-  Json& act = op["wake_activation"];
-  for (int k = 0; k < model::kWakeTargetCount; ++k)
-    act[model::kWakeTargetNames[static_cast<std::size_t>(k)]] =
-        json_number(trim.activation.a[static_cast<std::size_t>(k)]);
-  op["trim"] = {{"converged", trim.converged},
-                {"status", std::string(trim::to_string(trim.status))},
-                {"iterations", trim.iterations},
-                {"scaled_residual", json_number(trim.scaled_residual)}};
-  Json& controls = op["controls_deg"];
-  for (int k = 0; k < model::kControlCount; ++k)
-    controls[std::string(model::kControlTable[static_cast<std::size_t>(k)].name)] =
-        json_number(trim.u[k] * kRad2Deg);
-  op["phi_deg"] = json_number(trim.x[model::sx::phi] * kRad2Deg);
-  op["theta_deg"] = json_number(trim.x[model::sx::theta] * kRad2Deg);
+  // Operating point: the trim point record.
+  j["operating_point"] = trim_point_record(point_from_trim(aircraft, request.speed_kt, trim),
+                                           context_of(request.wake, trim.condition));
 
   // Modes: scaling used, then both models.
   j["modal_scaling"] = {{"velocity_m_s", json_number(aircraft.main_rotor.tip_speed)},

@@ -57,13 +57,6 @@ WakeTables wake_tables(const model::EvaluationDetail& detail);
 /// "u" -> "u_m_s", "theta" -> "theta_deg", "lambda0" -> "lambda0".
 std::string display_column_name(int state);
 
-/// The record of one mode. Every file that lists modes starts a mode with the same keys, in this
-/// order: "real", "imag" (1/s), "wn_rad_s", "damping" (zeta; -1 for a real root > 0), "label";
-/// this record adds "label_confidence", "period_s", "t_half_s", "t_double_s" (non-finite as
-/// strings), the longitudinal, lateral and rotor shares and the participation of every state in
-/// `state_names`.
-Json mode_record(const analysis::Mode& mode, const std::vector<std::string>& state_names);
-
 /// What an analysis document says of how it was asked for.
 struct AnalysisRequest {
   std::string case_path;

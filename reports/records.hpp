@@ -66,6 +66,11 @@ struct PointRecord {
   // Components at the trim: loads (body axes, about the cg) and, for wake targets, the geometric
   // influence factor and induced velocity from evaluate_detail (whatever the activation).
   std::array<model::Loads, model::kComponentCount> loads{};
+  /// Each component's interference factor as the loads used it (model::ComponentResult::factor:
+  /// the activation times the geometric factor; 0 for a component outside any wake).
+  std::array<double, model::kComponentCount> component_factor{};
+  /// The wake activation the point was trimmed with (trim::TrimResult::activation).
+  std::array<double, model::kWakeTargetCount> activation{};
   std::array<double, model::kWakeTargetCount> factor{};
   std::array<model::Vec3, model::kWakeTargetCount> induced_B{};
   /// Each wake target's reference point (Aircraft::wake.reference_B) in tip-path-plane axes at

@@ -46,9 +46,13 @@ PointRecord point_from_trim(const model::Aircraft& aircraft, double speed_kt,
   p.tail_rotor_thrust_n = t.evaluation.tail_rotor.thrust_n;
   p.tail_rotor_power_w = t.evaluation.tail_rotor.power_w;
   p.total_power_w = t.evaluation.total_power_w;
-  for (int c = 0; c < model::kComponentCount; ++c)
+  for (int c = 0; c < model::kComponentCount; ++c) {
     p.loads[static_cast<std::size_t>(c)] =
         t.evaluation.components[static_cast<std::size_t>(c)].loads;
+    p.component_factor[static_cast<std::size_t>(c)] =
+        t.evaluation.components[static_cast<std::size_t>(c)].factor;
+  }
+  p.activation = t.activation.a;
   // Geometric factors, induced velocities and the wake: evaluate_detail builds them whatever the
   // activation, so a wake-off configuration still reports where its surfaces sit in the wake.
   model::EvaluationDetail detail;

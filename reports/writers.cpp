@@ -11,7 +11,9 @@
 #include "analysis/sensitivity.hpp"
 #include "analysis/stability.hpp"
 #include "model/units.hpp"
+#include "reports/linear_record.hpp"
 #include "reports/names.hpp"
+#include "reports/point_record.hpp"
 #include "reports/result_json.hpp"
 
 namespace heliwake::reports {
@@ -41,31 +43,6 @@ void mode_fields(CsvText& csv, const ModeRecord& m, bool with_branch) {
   else
     csv.empty();
   csv.text(m.label).number(m.real).number(m.imag).number(m.wn_rad_s).number(m.damping);
-}
-
-Json matrix_rows(const Eigen::MatrixXd& m) {
-  Json rows = Json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    Json row = Json::array();
-    for (Eigen::Index k = 0; k < m.cols(); ++k) row.push_back(json_number(m(i, k)));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-Json model_document(const linearize::LinearModel& m) {
-  Json j;
-  j["A"] = matrix_rows(m.A);
-  j["B"] = matrix_rows(m.B);
-  j["C"] = matrix_rows(m.C);
-  j["D"] = matrix_rows(m.D);
-  j["states"] = m.states.names();
-  j["state_units"] = m.states.units();
-  j["inputs"] = m.inputs.names();
-  j["input_units"] = m.inputs.units();
-  j["outputs"] = m.outputs.names();
-  j["output_units"] = m.outputs.units();
-  return j;
 }
 
 }  // namespace
@@ -124,52 +101,18 @@ std::string trim_csv(const StudyData& d) {
 
 // ---- trim.json (heliwake trim) ---------------------------------------------------------------
 
-std::string trim_json(const std::string& case_path, const std::vector<TrimJsonPoint>& points) {
-  nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const TrimJsonPoint& tp : points) {
-    const trim::TrimResult& r = *tp.trim;
-    nlohmann::ordered_json p;
-    p["speed_kt"] = tp.speed_kt;
-    p["config"] = tp.config;
-    p["condition"] = {{"climb_deg", tp.climb_deg},
-                      {"sideslip_deg", tp.sideslip_deg},
-                      {"turn_rate_deg_s", tp.turn_rate_deg_s},
-                      {"altitude_m", tp.altitude_m}};
-    p["converged"] = r.converged;
-    p["status"] = std::string(trim::to_string(r.status));
-    p["message"] = r.message;
-    p["iterations"] = r.iterations;
-    p["model_evaluations"] = r.evaluations;
-    p["scaled_residual"] = r.scaled_residual;
-    auto& res = p["residuals"];
-    for (std::size_t k = 0; k < r.residual_names.size(); ++k)
-      res[r.residual_names[k]] =
-          static_cast<int>(k) < r.residuals.size() ? r.residuals[static_cast<int>(k)] : 0.0;
-    auto& st = p["state"];
-    for (int k = 0; k < model::kStateCount; ++k) st[state_name(k)] = r.x[k];
-    auto& ct = p["controls"];
-    for (int k = 0; k < model::kControlCount; ++k) ct[control_name(k)] = r.u[k];
-    p["main_rotor"] = {{"thrust_n", r.evaluation.main_rotor.thrust_n},
-                       {"power_w", r.evaluation.main_rotor.power_w}};
-    p["tail_rotor"] = {{"thrust_n", r.evaluation.tail_rotor.thrust_n},
-                       {"power_w", r.evaluation.tail_rotor.power_w}};
-    p["total_power_w"] = r.evaluation.total_power_w;
-    auto& comps = p["components"];
-    for (int c = 0; c < model::kComponentCount; ++c) {
-      const auto& cr = r.evaluation.components[static_cast<std::size_t>(c)];
-      comps[model::kComponentNames[static_cast<std::size_t>(c)]] = {
-          {"force_n", {cr.loads.force_B.x(), cr.loads.force_B.y(), cr.loads.force_B.z()}},
-          {"moment_n_m", {cr.loads.moment_B.x(), cr.loads.moment_B.y(), cr.loads.moment_B.z()}},
-          {"factor", cr.factor}};
-    }
-    list.push_back(p);
-  }
-  nlohmann::ordered_json doc;
+std::string trim_json(const std::string& case_path, const std::vector<TrimRow>& rows) {
+  Json list = Json::array();
+  for (const TrimRow& r : rows)
+    list.push_back(trim_point_record(
+        *r.point, {r.config, r.climb_deg, r.sideslip_deg, r.turn_rate_deg_s, r.altitude_m}));
+  Json doc;
   doc["format"] = kTrimFormat;
+  doc["format_version"] = kTrimFormatVersion;
   doc["case"] = case_path;
   doc["units"] = "SI, rad (state and controls as in the state table)";
   doc["points"] = list;
-  return doc.dump(1) + "\n";
+  return dump_json(doc);
 }
 
 // ---- eigenvalues.csv -------------------------------------------------------------------------
@@ -639,19 +582,10 @@ std::string linear_model_file(const std::string& config, double speed_kt) {
   return "linear_models/" + speed_text(speed_kt) + "kt_" + config + ".json";
 }
 
-namespace {
-/// A setting in the linear-model file: whole numbers as integers (0, 2000), others as doubles.
-Json setting_number(double v) {
-  if (std::isfinite(v) && v == std::trunc(v) && std::abs(v) < 1e15)
-    return static_cast<std::int64_t>(v);
-  return json_number(v);
-}
-}  // namespace
-
 std::string linear_model_json(const StudyData& d, const ConfigResult& c, const PointRecord& p) {
   Json j;
   j["format"] = "heliwake-linear-model";
-  j["format_version"] = 1;
+  j["format_version"] = 2;  // 2: the linear-model and trim-point records
   j["case"] = d.case_info.name;
   j["case_sha256"] = d.case_info.sha256;
   j["config"] = c.config;
@@ -660,25 +594,12 @@ std::string linear_model_json(const StudyData& d, const ConfigResult& c, const P
       "x' = A x + B u, y = C x + D u; perturbations from the trim point; SI units and radians. "
       "Top level: the condensed 8-state flight-mechanics model; full_model: the 18-state model "
       "(heading and position removed) it was condensed from.";
-  const Json reduced = model_document(p.reduced);
+  const Json reduced = linear_model_record(p.reduced);
   for (auto it = reduced.begin(); it != reduced.end(); ++it) j[it.key()] = it.value();
-  j["full_model"] = model_document(p.full);
-  Json t;
-  t["converged"] = p.converged;
-  t["airspeed_m_s"] = json_number(p.airspeed_m_s);
-  // The study's settings; a whole number as an integer (level flight at sea level: 0, as before).
-  t["flight_path_deg"] = setting_number(d.settings.climb_deg);
-  t["altitude_m"] = setting_number(d.settings.altitude_m);
-  t["density_kg_m3"] = json_number(p.density_kg_m3);
-  t["wake_activation"] = activation_json(c.config);
-  t["states"] = named(p.x.data(), model::kStateCount, true);
-  Json units = Json::object();
-  for (const auto& info : model::kStateTable)
-    units[std::string(info.name)] = std::string(info.unit);
-  t["state_units"] = units;
-  t["controls"] = named(p.u.data(), model::kControlCount, false);
-  t["control_units"] = "rad";
-  j["trim_point"] = t;
+  j["full_model"] = linear_model_record(p.full);
+  const StudySettings& st = d.settings;
+  j["trim_point"] = trim_point_record(
+      p, {c.config, st.climb_deg, st.sideslip_deg, st.turn_rate_deg_s, st.altitude_m});
   j["linearization"] = linearization_summary(p.linearization);
   return dump_json(j);
 }

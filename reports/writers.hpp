@@ -41,19 +41,13 @@ struct TrimRow {
 /// one row per entry, in the given order; a failed point is a gap (nan values).
 std::string trim_csv(const std::vector<TrimRow>& rows);
 
-/// One point of trim.json (`heliwake trim --out`): the trim and what trim.csv says of it.
-struct TrimJsonPoint {
-  const trim::TrimResult* trim = nullptr;
-  double speed_kt = 0;
-  std::string config;
-  double climb_deg = 0, sideslip_deg = 0, turn_rate_deg_s = 0;
-  double altitude_m = 0;  ///< ISA pressure altitude
-};
-/// Format tag of trim.json.
+/// Format tag and version of trim.json (2: its points are trim_point_record,
+/// reports/point_record.hpp).
 inline constexpr const char* kTrimFormat = "heliwake-trim";
-/// trim.json (docs/formats.md §5): every state, control, residual and component load by name,
-/// SI units and radians; model::load_point reads its points back.
-std::string trim_json(const std::string& case_path, const std::vector<TrimJsonPoint>& points);
+inline constexpr int kTrimFormatVersion = 2;
+/// trim.json (docs/formats.md §5), `heliwake trim --out`: one trim point record per row, in
+/// order; model::load_point reads its points back.
+std::string trim_json(const std::string& case_path, const std::vector<TrimRow>& rows);
 
 // Table builders (the text of one file each; row orders in docs/formats.md).
 /// trim.csv of a study: configurations in settings order, speeds increasing.

@@ -208,7 +208,7 @@ MODE_NAMES = {"roll_subsidence": "roll subsidence", "pitch_subsidence": "pitch s
 
 def point_of(doc, wake):
     """heliwake eval point (file units) of a linearization file's trim."""
-    st = doc["operating_point"]["states"]
+    st = doc["operating_point"]["state"]
     state = {}
     for k, v in st.items():
         if k in ("phi", "theta", "psi", "beta0", "beta1c", "beta1s"):

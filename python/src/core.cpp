@@ -226,15 +226,12 @@ std::pair<std::string, std::string> trim_files(
   for (const auto& p : points)
     records.push_back(reports::point_from_trim(*p->aircraft, p->speed_kt, p->result));
   std::vector<reports::TrimRow> rows;
-  std::vector<reports::TrimJsonPoint> json_points;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const TrimPoint& p = *points[i];
     rows.push_back(
         {&records[i], p.config, p.climb_deg, p.sideslip_deg, p.turn_rate_deg_s, p.altitude_m});
-    json_points.push_back({&p.result, p.speed_kt, p.config, p.climb_deg, p.sideslip_deg,
-                           p.turn_rate_deg_s, p.altitude_m});
   }
-  return {reports::trim_csv(rows), reports::trim_json(case_path, json_points)};
+  return {reports::trim_csv(rows), reports::trim_json(case_path, rows)};
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -417,8 +417,8 @@ TEST_F(PointLoader, LinearModelTrimPointIsLoaded) {
             Messages{"(root): --index 0: a linear model holds one point; give no selector"});
   json bad = doc;
   bad["trim_point"]["states"].erase("w");
-  bad["format_version"] = 2;
-  EXPECT_EQ(errors(bad), (Messages{"format_version = 2: must be an integer in [1, 1]",
+  bad["format_version"] = 3;
+  EXPECT_EQ(errors(bad), (Messages{"format_version = 3: must be an integer in [1, 2]",
                                    "trim_point.states.w: missing key"}));
 }
 

@@ -37,6 +37,7 @@ const std::map<std::string, int>& layers() {
       {"records", 2},
       {"settings", 2},
       {"linear_record", 2},
+      {"point_record", 2},
       // 3 computing
       {"study", 3},
       {"load", 3},

@@ -17,6 +17,7 @@
 #include "model/point_loader.hpp"
 #include "model/units.hpp"
 #include "reports/files.hpp"
+#include "reports/point_documents.hpp"
 #include "reports/study.hpp"
 #include "reports/writers.hpp"
 #include "trim/trim.hpp"
@@ -54,6 +55,15 @@ class PointChain : public ::testing::Test {
       EXPECT_NEAR(x_dot[i], 0.0, 1e-6) << model::kStateTable[static_cast<std::size_t>(i)].name;
   }
 
+  /// trim.json of these trims (speed kt each), all of configuration "ht", by the real writer.
+  static std::string trim_file(const std::vector<std::pair<const trim::TrimResult*, double>>& t) {
+    std::vector<reports::PointRecord> records;
+    for (const auto& [r, v] : t) records.push_back(reports::point_from_trim(*aircraft, v, *r));
+    std::vector<reports::TrimRow> rows;
+    for (const auto& rec : records) rows.push_back({&rec, "ht"});
+    return reports::trim_json("cases/bo105.json", rows);
+  }
+
   static model::Aircraft* aircraft;
   static std::vector<trim::TrimResult>* results;
   static fs::path dir;
@@ -66,8 +76,7 @@ TEST_F(PointChain, TrimJsonPointEvaluatesToItsTrim) {
   const auto& r = *results;
   ASSERT_TRUE(r.at(0).converged && r.at(1).converged);
   const fs::path file = dir / "trim.json";
-  reports::write_atomic(
-      file, reports::trim_json("cases/bo105.json", {{&r[0], 0.0, "ht"}, {&r[1], 40.0, "ht"}}));
+  reports::write_atomic(file, trim_file({{&r[0], 0.0}, {&r[1], 40.0}}));
   const model::OperatingPoint pt = model::load_point(file.string(), {{}, 40.0, {}});
   EXPECT_EQ(pt.x, r[1].x);
   EXPECT_EQ(pt.u, r[1].u);
@@ -88,7 +97,7 @@ TEST_F(PointChain, TrimJsonPointLinearizesLikeItsTrim) {
   const auto& r = *results;
   ASSERT_TRUE(r.at(1).converged);
   const fs::path file = dir / "trim_linearize.json";
-  reports::write_atomic(file, reports::trim_json("cases/bo105.json", {{&r[1], 40.0, "ht"}}));
+  reports::write_atomic(file, trim_file({{&r[1], 40.0}}));
   const model::OperatingPoint pt = model::load_point(file.string());
   const linearize::HelicopterLinearization from_file = linearize::linearize_point(*aircraft, pt);
   const linearize::HelicopterLinearization from_trim = linearize::linearize_trim(*aircraft, r[1]);
@@ -108,8 +117,7 @@ TEST_F(PointChain, TrimStatusIsWrittenAsItsTextAndNamedWhenLoaded) {
   failed.converged = false;
   failed.status = trim::SolveStatus::max_iterations;
   const fs::path file = dir / "trim_status.json";
-  reports::write_atomic(
-      file, reports::trim_json("cases/bo105.json", {{&r[0], 0.0, "ht"}, {&failed, 40.0, "ht"}}));
+  reports::write_atomic(file, trim_file({{&r[0], 0.0}, {&failed, 40.0}}));
   const auto doc = nlohmann::json::parse(reports::read_text(file));
   EXPECT_EQ(doc.at("points").at(0).at("status"), "converged");
   EXPECT_EQ(doc.at("points").at(1).at("status"), "max_iterations");
@@ -122,6 +130,26 @@ TEST_F(PointChain, TrimStatusIsWrittenAsItsTextAndNamedWhenLoaded) {
     EXPECT_NE(std::string(e.what()).find("did not converge (max_iterations)"), std::string::npos)
         << e.what();
   }
+}
+
+TEST_F(PointChain, LinearizationDocumentPointIsItsTrim) {
+  // `heliwake linearize --out` writes the trim point record as its operating_point, and the
+  // loader reads it with trim.json's reader: the point is the trim's own.
+  const auto& r = *results;
+  ASSERT_TRUE(r.at(1).converged);
+  const linearize::HelicopterLinearization lin = linearize::linearize_trim(*aircraft, r[1]);
+  const fs::path file = dir / "linearization.json";
+  reports::write_atomic(file, reports::dump_json(reports::linearization_document(
+                                  {"cases/bo105.json", 40.0, "ht", "region", {0, 10, 20, 30, 40}},
+                                  *aircraft, r[1], lin)));
+  const model::OperatingPoint pt = model::load_point(file.string());
+  EXPECT_EQ(pt.x, r[1].x);
+  EXPECT_EQ(pt.u, r[1].u);
+  EXPECT_EQ(pt.activation.a, r[1].activation.a);
+  const auto doc = nlohmann::json::parse(reports::read_text(file));
+  EXPECT_EQ(doc.at("operating_point").at("config"), "ht");
+  EXPECT_EQ(doc.at("operating_point").at("state").at("u").get<double>(), r[1].x[sx::u]);
+  EXPECT_EQ(doc.at("operating_point").at("continuation_kt").size(), 5u);
 }
 
 TEST_F(PointChain, LinearModelTrimPointEvaluatesToItsTrim) {
@@ -144,9 +172,9 @@ TEST_F(PointChain, LinearModelTrimPointEvaluatesToItsTrim) {
   expect_trimmed(ev.x_dot);
 }
 
-TEST_F(PointChain, LinearModelRecordsTheStudysClimbAndAltitude) {
-  // trim_point names the operating point: the study's flight-path angle and altitude, and at
-  // level flight at sea level the integer 0 it always had (the default study's files unchanged).
+TEST_F(PointChain, LinearModelRecordsTheStudysFlightCondition) {
+  // trim_point is the trim point record: the study's flight condition and the point's own
+  // configuration and activation.
   const auto& r = *results;
   ASSERT_TRUE(r.at(1).converged);
   reports::StudyData d;
@@ -154,14 +182,17 @@ TEST_F(PointChain, LinearModelRecordsTheStudysClimbAndAltitude) {
   reports::ConfigResult c;
   c.config = "ht";
   c.points.push_back(reports::point_from_trim(*aircraft, 40.0, r[1]));
-  const auto level = nlohmann::json::parse(reports::linear_model_json(d, c, c.points[0]));
-  EXPECT_EQ(level.at("trim_point").at("flight_path_deg").dump(), "0");
-  EXPECT_EQ(level.at("trim_point").at("altitude_m").dump(), "0");
   d.settings.climb_deg = 2.5;
   d.settings.altitude_m = 2000.0;
-  const auto climb = nlohmann::json::parse(reports::linear_model_json(d, c, c.points[0]));
-  EXPECT_EQ(climb.at("trim_point").at("flight_path_deg").get<double>(), 2.5);
-  EXPECT_EQ(climb.at("trim_point").at("altitude_m").get<double>(), 2000.0);
+  const auto doc = nlohmann::json::parse(reports::linear_model_json(d, c, c.points[0]));
+  const auto& t = doc.at("trim_point");
+  EXPECT_EQ(doc.at("format_version"), 2);
+  EXPECT_EQ(t.at("condition").at("climb_deg").get<double>(), 2.5);
+  EXPECT_EQ(t.at("condition").at("altitude_m").get<double>(), 2000.0);
+  EXPECT_EQ(t.at("config"), "ht");
+  EXPECT_EQ(t.at("wake_activation").at("ht").get<double>(), 1.0);
+  EXPECT_EQ(t.at("wake_activation").at("vf").get<double>(), 0.0);
+  EXPECT_EQ(t.at("speed_kt").get<double>(), 40.0);
 }
 
 }  // namespace

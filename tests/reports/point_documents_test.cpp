@@ -18,27 +18,6 @@ namespace rp = heliwake::reports;
 namespace model = heliwake::model;
 namespace analysis = heliwake::analysis;
 
-TEST(PointDocuments, AModeStartsWithTheKeysEveryFileUsesAndKeepsNonFiniteTimes) {
-  analysis::Mode m;
-  m.real = -0.5;
-  m.imag = 2.0;
-  m.wn_rad_s = std::hypot(0.5, 2.0);
-  m.zeta = 0.5 / m.wn_rad_s;
-  m.label = "dutch_roll";
-  m.t_double_s = std::numeric_limits<double>::infinity();
-  m.participation = Eigen::Vector2d(0.25, 0.75);
-  const rp::Json j = rp::mode_record(m, {"v", "r"});
-  const std::vector<std::string> first{"real", "imag", "wn_rad_s", "damping", "label"};
-  std::vector<std::string> keys;
-  for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
-  ASSERT_GE(keys.size(), first.size());
-  EXPECT_EQ(std::vector<std::string>(keys.begin(), keys.begin() + 5), first);
-  EXPECT_EQ(j.at("damping").get<double>(), m.zeta);
-  EXPECT_EQ(j.at("t_double_s"), "inf");  // JSON has no infinity
-  EXPECT_EQ(j.at("participation").at("r").get<double>(), 0.75);
-  EXPECT_EQ(rp::dump_json(j).find("zeta"), std::string::npos);
-}
-
 TEST(PointDocuments, ColumnNamesCarryTheDisplayUnit) {
   EXPECT_EQ(rp::display_column_name(model::sx::p), "p_deg_s");
   EXPECT_EQ(rp::display_column_name(model::sx::theta), "theta_deg");

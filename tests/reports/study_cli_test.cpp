@@ -125,8 +125,13 @@ TEST_F(StudyCli, WritesEveryFileCompleteAndTheReportSaysWhere) {
   const Json model = Json::parse(read_text(reference / "linear_models/40kt_ht.json"));
   EXPECT_EQ(model.at("A").size(), 8u);
   EXPECT_EQ(model.at("full_model").at("A").size(), 18u);
-  EXPECT_EQ(model.at("states").at(0).get<std::string>(), "phi");
-  EXPECT_EQ(model.at("trim_point").at("states").size(), 22u);
+  EXPECT_EQ(model.at("state_names").at(0).get<std::string>(), "phi");
+  EXPECT_EQ(model.at("trim_point").at("state").size(), 22u);
+  // One trim point record: the same in the linear model file and in study.json.
+  for (const auto& p : study.at("results").at("ht").at("points"))
+    if (p.at("speed_kt").get<double>() == 40.0) {
+      EXPECT_EQ(p.at("trim"), model.at("trim_point"));
+    }
   // Wall times appear in timing.json only.
   for (const auto& f : list_files(reference)) {
     if (f != "timing.json" && (f.ends_with(".json") || f.ends_with(".md"))) {
@@ -599,9 +604,11 @@ TEST_F(StudyCli, StudyAt3000mIsByteIdenticalAcrossJobsAndRecordsTheDensity) {
       EXPECT_TRUE(t.at("converged").get<bool>());
       // ISA at 3000 m pressure altitude (tests/trim/altitude_test.cpp).
       EXPECT_NEAR(t.at("density_kg_m3").get<double>(), 0.90912, 2e-5);
-      EXPECT_EQ(t.at("states").at("z").get<double>(), -3000.0);
-      EXPECT_GT(t.at("total_power_w").get<double>(), t.at("main_rotor_power_w").get<double>() +
-                                                         t.at("tail_rotor_power_w").get<double>());
+      EXPECT_EQ(t.at("state").at("z").get<double>(), -3000.0);
+      EXPECT_EQ(t.at("condition").at("altitude_m").get<double>(), 3000.0);
+      EXPECT_GT(t.at("total_power_w").get<double>(),
+                t.at("main_rotor").at("power_w").get<double>() +
+                    t.at("tail_rotor").at("power_w").get<double>());
     }
   const CsvTable trim = parse_csv(read_text(one / "trim.csv"), "trim.csv");
   ASSERT_EQ(trim.rows.size(), 4u);
