@@ -32,7 +32,6 @@ void check_speed(double speed_kt) {
                                 " kt is outside [0, 400]");
 }
 
-std::string column_name(int state) { return reports::display_column_name(state); }
 std::string control_name(int k) { return reports::control_name(k); }
 
 /// Trim (continuation from hover, as `linearize`) and linearize with the default options.
@@ -197,31 +196,13 @@ int run_simulate(const SimulateArgs& args) {
       analysis::doublet_response(point.aircraft, point.trim, point.lin.without_heading_position,
                                  doublet, args.duration_s, args.dt_s, true, states);
 
-  // Header: time, the 22 nonlinear states, the 4 controls, the linear prediction of the 18
-  // states the linear model has (absolute values = trim + deviation, display units).
-  std::vector<std::string> header{"time_s"};
-  for (int s : states) header.push_back(column_name(s));
-  for (int k = 0; k < model::kControlCount; ++k) header.push_back(control_name(k) + "_deg");
-  std::vector<int> linear_states;
-  for (int s : states)
-    if (std::isfinite(d.linear(0, s))) {
-      linear_states.push_back(s);
-      header.push_back(column_name(s) + "_linear");
-    }
-  reports::CsvText csv(header);
+  // Time history: the 22 nonlinear states, the 4 controls, the 18-state linear prediction.
   const Eigen::Index rows = d.nonlinear.rows();
-  for (Eigen::Index k = 0; k < rows; ++k) {
-    const double t = d.t[static_cast<std::size_t>(k)];
-    csv.number(t);
-    for (int s : states)
-      csv.number(analysis::display_factor(s) * (point.trim.x[s] + d.nonlinear(k, s)));
-    const Eigen::VectorXd u = doublet.input_vector(t, model::kControlCount);
-    for (int c = 0; c < model::kControlCount; ++c) csv.number((point.trim.u[c] + u[c]) * kRad2Deg);
-    for (int s : linear_states)
-      csv.number(analysis::display_factor(s) * (point.trim.x[s] + d.linear(k, s)));
-    csv.end_row();
-  }
-  write_atomic(args.out_path, csv.str());
+  Eigen::VectorXd signal(rows);
+  for (Eigen::Index k = 0; k < rows; ++k)
+    signal[k] = doublet.input_vector(d.t[static_cast<std::size_t>(k)], model::kControlCount)[input];
+  write_atomic(args.out_path,
+               reports::time_history_csv(point.trim, d.t, d.nonlinear, d.linear, input, signal));
   const int output = analysis::on_axis_output(input);
   std::printf(
       "simulated %s at %g kt%s, wake %s: %s doublet %g deg, %g s per side, %g s; "
@@ -302,12 +283,6 @@ analysis::Chirp parse_chirp(const std::string& text) {
   return c;
 }
 
-/// The identified phase on the branch (multiple of 360 deg) nearest the model's phase.
-double phase_near(double identified, double model) {
-  if (!std::isfinite(identified) || !std::isfinite(model)) return identified;
-  return identified + 360.0 * std::round((model - identified) / 360.0);
-}
-
 int run_simulate_chirp(const SimulateArgs& args, const ChirpArgs& c) {
   check_speed(args.speed_kt);
   if (args.out_path.empty()) throw std::invalid_argument("--out: an output file is required");
@@ -376,58 +351,11 @@ int run_simulate_chirp(const SimulateArgs& args, const ChirpArgs& c) {
   const analysis::ChirpResponse r = analysis::chirp_response(
       point.aircraft, point.trim, point.lin.without_heading_position, chirp, options);
 
-  // Time history: as the doublet's CSV (absolute values, display units).
-  std::vector<std::string> header{"time_s"};
-  for (int s = 0; s < model::kStateCount; ++s) header.push_back(column_name(s));
-  for (int k = 0; k < model::kControlCount; ++k) header.push_back(control_name(k) + "_deg");
-  std::vector<int> linear_states;
-  for (int s = 0; s < model::kStateCount; ++s)
-    if (std::isfinite(r.linear(0, s))) {
-      linear_states.push_back(s);
-      header.push_back(column_name(s) + "_linear");
-    }
-  reports::CsvText csv(header);
+  // Time history (as the doublet's) and the identified frequency response.
   const Eigen::Index rows = r.nonlinear.rows();
-  for (Eigen::Index k = 0; k < rows; ++k) {
-    const double t = r.t[static_cast<std::size_t>(k)];
-    csv.number(t);
-    for (int s = 0; s < model::kStateCount; ++s)
-      csv.number(analysis::display_factor(s) * (point.trim.x[s] + r.nonlinear(k, s)));
-    for (int u = 0; u < model::kControlCount; ++u)
-      csv.number((point.trim.u[u] + (u == input ? r.input[k] : 0.0)) * kRad2Deg);
-    for (int s : linear_states)
-      csv.number(analysis::display_factor(s) * (point.trim.x[s] + r.linear(k, s)));
-    csv.end_row();
-  }
-
-  // Frequency response: one row per output and frequency.
-  reports::CsvText bode({"output", "input", "magnitude_unit", "omega_rad_s", "model_magnitude_db",
-                         "model_phase_deg", "nonlinear_magnitude_db", "nonlinear_phase_deg",
-                         "nonlinear_coherence", "linear_magnitude_db", "linear_phase_deg",
-                         "linear_coherence", "magnitude_error_db", "phase_error_deg",
-                         "well_excited"});
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  auto at = [](const Eigen::VectorXd& v, Eigen::Index i) { return i < v.size() ? v[i] : kNaN; };
-  for (const analysis::ChirpChannel& ch : r.channels) {
-    for (Eigen::Index i = 0; i < r.omega_rad_s.size(); ++i) {
-      const double model_db = ch.model.magnitude_db[i], model_deg = ch.model.phase_deg[i];
-      const double nl_db = at(ch.nonlinear.magnitude_db, i);
-      const double nl_deg = phase_near(at(ch.nonlinear.phase_deg, i), model_deg);
-      const double coherence = at(ch.nonlinear.coherence, i);
-      bode.text(ch.output_name).text(control_name(input)).text(ch.magnitude_unit);
-      bode.number(r.omega_rad_s[i]).number(model_db).number(model_deg);
-      bode.number(nl_db).number(nl_deg).number(coherence);
-      bode.number(ch.linear.magnitude_db[i])
-          .number(phase_near(ch.linear.phase_deg[i], model_deg))
-          .number(ch.linear.coherence[i]);
-      bode.number(nl_db - model_db)
-          .number(std::isfinite(nl_deg) ? analysis::wrap_phase_deg(nl_deg - model_deg) : kNaN);
-      bode.integer(coherence >= options.coherence_threshold ? 1 : 0);
-      bode.end_row();
-    }
-  }
-  write_atomic(args.out_path, csv.str());
-  write_atomic(bode_path, bode.str());
+  write_atomic(args.out_path,
+               reports::time_history_csv(point.trim, r.t, r.nonlinear, r.linear, input, r.input));
+  write_atomic(bode_path, reports::chirp_bode_csv(r, input));
 
   const int output = analysis::on_axis_output(input);
   const std::string out_name(model::kStateTable[static_cast<std::size_t>(output)].name);

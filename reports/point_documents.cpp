@@ -1,5 +1,7 @@
 #include "reports/point_documents.hpp"
 
+#include <cmath>
+
 #include "model/units.hpp"
 #include "reports/linear_record.hpp"
 #include "reports/point_record.hpp"
@@ -200,6 +202,71 @@ WakeTables wake_tables(const model::EvaluationDetail& detail) {
     c.end_row();
   }
   return {g.str(), t.str(), c.str()};
+}
+
+std::string time_history_csv(const trim::TrimResult& trim, const std::vector<double>& t,
+                             const Eigen::MatrixXd& nonlinear, const Eigen::MatrixXd& linear,
+                             int input, const Eigen::VectorXd& input_signal) {
+  std::vector<std::string> header{"time_s"};
+  for (int s = 0; s < model::kStateCount; ++s) header.push_back(display_column_name(s));
+  for (int k = 0; k < model::kControlCount; ++k)
+    header.push_back(std::string(model::kControlTable[static_cast<std::size_t>(k)].name) + "_deg");
+  std::vector<int> linear_states;
+  for (int s = 0; s < model::kStateCount; ++s)
+    if (linear.rows() > 0 && std::isfinite(linear(0, s))) {
+      linear_states.push_back(s);
+      header.push_back(display_column_name(s) + "_linear");
+    }
+  CsvText csv(header);
+  for (Eigen::Index k = 0; k < nonlinear.rows(); ++k) {
+    csv.number(t[static_cast<std::size_t>(k)]);
+    for (int s = 0; s < model::kStateCount; ++s)
+      csv.number(analysis::display_factor(s) * (trim.x[s] + nonlinear(k, s)));
+    for (int u = 0; u < model::kControlCount; ++u)
+      csv.number((trim.u[u] + (u == input ? input_signal[k] : 0.0)) * kRad2Deg);
+    for (int s : linear_states)
+      csv.number(analysis::display_factor(s) * (trim.x[s] + linear(k, s)));
+    csv.end_row();
+  }
+  return csv.str();
+}
+
+namespace {
+/// The identified phase on the branch (multiple of 360 deg) nearest the model's phase.
+double phase_near_model(double identified, double model) {
+  if (!std::isfinite(identified) || !std::isfinite(model)) return identified;
+  return identified + 360.0 * std::round((model - identified) / 360.0);
+}
+}  // namespace
+
+std::string chirp_bode_csv(const analysis::ChirpResponse& r, int input) {
+  CsvText bode({"output", "input", "magnitude_unit", "omega_rad_s", "model_magnitude_db",
+                "model_phase_deg", "nonlinear_magnitude_db", "nonlinear_phase_deg",
+                "nonlinear_coherence", "linear_magnitude_db", "linear_phase_deg",
+                "linear_coherence", "magnitude_error_db", "phase_error_deg", "well_excited"});
+  const auto at = [](const Eigen::VectorXd& v, Eigen::Index i) {
+    return i < v.size() ? v[i] : kNaN;
+  };
+  const std::string input_name(model::kControlTable[static_cast<std::size_t>(input)].name);
+  for (const analysis::ChirpChannel& ch : r.channels) {
+    for (Eigen::Index i = 0; i < r.omega_rad_s.size(); ++i) {
+      const double model_db = ch.model.magnitude_db[i], model_deg = ch.model.phase_deg[i];
+      const double nl_db = at(ch.nonlinear.magnitude_db, i);
+      const double nl_deg = phase_near_model(at(ch.nonlinear.phase_deg, i), model_deg);
+      const double coherence = at(ch.nonlinear.coherence, i);
+      bode.text(ch.output_name).text(input_name).text(ch.magnitude_unit);
+      bode.number(r.omega_rad_s[i]).number(model_db).number(model_deg);
+      bode.number(nl_db).number(nl_deg).number(coherence);
+      bode.number(ch.linear.magnitude_db[i])
+          .number(phase_near_model(ch.linear.phase_deg[i], model_deg))
+          .number(ch.linear.coherence[i]);
+      bode.number(nl_db - model_db)
+          .number(std::isfinite(nl_deg) ? analysis::wrap_phase_deg(nl_deg - model_deg) : kNaN);
+      bode.integer(coherence >= r.options.coherence_threshold ? 1 : 0);
+      bode.end_row();
+    }
+  }
+  return bode.str();
 }
 
 std::string display_column_name(int state) {

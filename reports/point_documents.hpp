@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/chirp.hpp"
 #include "analysis/helicopter_analysis.hpp"
 #include "analysis/modes.hpp"
 #include "linearize/helicopter.hpp"
@@ -52,6 +53,20 @@ struct WakeTables {
   std::string components;  ///< wake_components.csv
 };
 WakeTables wake_tables(const model::EvaluationDetail& detail);
+
+/// The time history of `heliwake simulate` (docs/analysis.md §6, docs/formats.md §6): `time_s`,
+/// the 22 nonlinear states, the 4 controls (deg; control `input` carries `input_signal`, rad,
+/// deviation from trim, one value per sample) and the linear prediction of every state the
+/// linear run has (`*_linear`); absolute values (trim + deviation) in display units. Rows are the
+/// nonlinear run's (fewer than `t` if it failed).
+std::string time_history_csv(const trim::TrimResult& trim, const std::vector<double>& t,
+                             const Eigen::MatrixXd& nonlinear, const Eigen::MatrixXd& linear,
+                             int input, const Eigen::VectorXd& input_signal);
+
+/// `*_bode.csv` of `heliwake simulate --chirp` (docs/formats.md §6): per output and frequency
+/// the model's Bode, the identified nonlinear and linear responses (phase on the branch nearest
+/// the model's), their errors and whether the point is well excited.
+std::string chirp_bode_csv(const analysis::ChirpResponse& response, int input);
 
 /// A state's column name with its display unit (analysis::display_unit): "p" -> "p_deg_s",
 /// "u" -> "u_m_s", "theta" -> "theta_deg", "lambda0" -> "lambda0".
