@@ -49,36 +49,40 @@ std::vector<HqMeasured> hq_measured(const ConfigResult& c, const analysis::HqBou
   return out;
 }
 
+std::vector<std::string> handling_qualities_columns() {
+  return {"speed_kt",
+          "config",
+          "axis",
+          "omega_180_rad_s",
+          "omega_bw_phase_rad_s",
+          "omega_bw_gain_rad_s",
+          "omega_bw_rad_s",
+          "phase_delay_s",
+          "sign",
+          "note"};
+}
+
+void handling_fields(CsvText& csv, const HandlingRecord& h) {
+  csv.text(h.axis).number(h.omega_180_rad_s);
+  csv.number(h.omega_bw_phase_rad_s).number(h.omega_bw_gain_rad_s).number(h.omega_bw_rad_s);
+  csv.number(h.phase_delay_s).number(h.sign).free_text(h.note);
+}
+
 std::string handling_qualities_levels_csv(const std::vector<ConfigResult>& configs,
                                           const HqInput& hq) {
   const analysis::HqBoundaries& b = hq.boundaries;
-  CsvText csv{"speed_kt",
-              "config",
-              "axis",
-              "omega_180_rad_s",
-              "omega_bw_phase_rad_s",
-              "omega_bw_gain_rad_s",
-              "omega_bw_rad_s",
-              "phase_delay_s",
-              "sign",
-              "note",
-              "criterion",
-              "mode",
-              "damping",
-              "wn_rad_s",
-              "task_class",
-              "chart",
-              "level"};
+  std::vector<std::string> columns = handling_qualities_columns();
+  for (const char* c : {"criterion", "mode", "damping", "wn_rad_s", "task_class", "chart", "level"})
+    columns.emplace_back(c);
+  CsvText csv(columns);
   const std::vector<std::string> classes = b.task_classes();
   for (const ConfigResult& c : configs)
     for (const HqMeasured& m : hq_measured(c, b))
       for (const std::string& task_class : classes) {
         csv.number(m.speed_kt).text(c.config);
         if (const HandlingRecord* h = m.handling) {
-          csv.text(h->axis).number(h->omega_180_rad_s);
-          csv.number(h->omega_bw_phase_rad_s).number(h->omega_bw_gain_rad_s);
-          csv.number(h->omega_bw_rad_s).number(h->phase_delay_s).number(h->sign);
-          csv.free_text(h->note).text("bandwidth").empty().empty().empty();
+          handling_fields(csv, *h);
+          csv.text("bandwidth").empty().empty().empty();
         } else {
           for (int k = 0; k < 8; ++k) csv.empty();  // axis .. note
           csv.text("mid_term").text(m.mode->label).number(m.mode->damping);

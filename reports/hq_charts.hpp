@@ -44,6 +44,13 @@ struct HqMeasured {
 /// bandwidth points (pitch, roll, heading), then the mid-term modes in eigenvalues.csv order.
 std::vector<HqMeasured> hq_measured(const ConfigResult& c, const analysis::HqBoundaries& b);
 
+/// The columns of handling_qualities.csv (docs/formats.md §2.9b) without --hq-boundaries: the
+/// first ten of the file with them.
+std::vector<std::string> handling_qualities_columns();
+/// One handling record's fields after speed_kt and config: axis, omega_180_rad_s, the three
+/// bandwidths, phase_delay_s, sign, note (the one writer of these columns).
+void handling_fields(CsvText& csv, const HandlingRecord& h);
+
 /// handling_qualities.csv with the Level columns (docs/formats.md §2.9b): the rows of the file
 /// without the option, each once per task class, then the mid-term rows; columns criterion,
 /// mode, damping, wn_rad_s, task_class, chart, level appended.

@@ -469,21 +469,11 @@ std::string derivatives_csv(const StudyData& d) {
 
 std::string handling_qualities_csv(const StudyData& d) {
   if (d.hq) return handling_qualities_levels_csv(d.configs, *d.hq);
-  CsvText csv{"speed_kt",
-              "config",
-              "axis",
-              "omega_180_rad_s",
-              "omega_bw_phase_rad_s",
-              "omega_bw_gain_rad_s",
-              "omega_bw_rad_s",
-              "phase_delay_s",
-              "sign",
-              "note"};
+  CsvText csv(handling_qualities_columns());
   for (const auto& c : d.configs)
     for (const auto& h : c.handling) {
-      csv.number(h.speed_kt).text(c.config).text(h.axis).number(h.omega_180_rad_s);
-      csv.number(h.omega_bw_phase_rad_s).number(h.omega_bw_gain_rad_s).number(h.omega_bw_rad_s);
-      csv.number(h.phase_delay_s).number(h.sign).free_text(h.note);
+      csv.number(h.speed_kt).text(c.config);
+      handling_fields(csv, h);
       csv.end_row();
     }
   return csv.str();
