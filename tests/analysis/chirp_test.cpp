@@ -20,6 +20,7 @@
 #include "linearize/helicopter.hpp"
 #include "model/test_support.hpp"
 #include "model/units.hpp"
+#include "test_errors.hpp"
 
 namespace {
 
@@ -332,15 +333,7 @@ TEST(NonlinearInput, AnInputFunctionOfTheWrongSizeIsRejected) {
 // ------------------------------------------------------------------------------------------------
 // Input validation
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using heliwake::test::error_of;
 
 TEST(ChirpValidation, RefusesBadSweepsWithTheValueAndTheRule) {
   Chirp c = known_sweep();

@@ -23,6 +23,7 @@
 #include "app/analysis_commands.hpp"
 #include "model/state.hpp"
 #include "model/units.hpp"
+#include "test_errors.hpp"
 
 namespace heliwake::test::cli_util_unit {
 
@@ -30,15 +31,7 @@ namespace fs = std::filesystem;
 using namespace heliwake::app;
 using Speeds = std::vector<double>;
 
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using heliwake::test::error_of;
 
 TEST(SweepLists, RangesAndListsGiveExactlyTheDocumentedValues) {
   // The README's default sweep: 0:140:10 is 15 speeds, each lo + i * step exactly.

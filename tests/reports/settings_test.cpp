@@ -20,22 +20,14 @@
 #include "model/units.hpp"
 #include "reports/format.hpp"
 #include "reports/shards.hpp"
+#include "test_errors.hpp"
 
 namespace heliwake::test::settings_unit {
 
 using namespace heliwake::reports;
 using Names = std::vector<std::string>;
 
-/// The std::invalid_argument message of f(), or "" if it does not throw.
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using heliwake::test::error_of;
 
 TEST(StudySettings, ConfigurationsAreParsedIntoCanonicalOrder) {
   EXPECT_EQ(parse_configs("all,off,ht"), (Names{"off", "ht", "all"}));
