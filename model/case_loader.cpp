@@ -155,262 +155,278 @@ CaseSpec read_case_text(const std::string& json_text, const std::string& name) {
   return read_case_document(parse_json_text(json_text, name), name);
 }
 
-CaseSpec read_case_document(const nlohmann::json& doc, const std::string& path) {
-  std::vector<std::string> errors;
-  JsonReader reader(path, errors);
-  CaseSpec spec;
-  spec.source_file = path;
-  RotorSpec &mr = spec.main_rotor, &tr = spec.tail_rotor;
-  FuselageSpec& fus = spec.fuselage;
-  auto& seg = fus.segments;
-  SurfaceSpec &ht = spec.horizontal_tail, &vf = spec.vertical_fin;
-  WakeSpec& wk = spec.wake;
-  bool inertia_ok = false, mr_ok = false, tr_ok = false;  // sections free of errors
-  {
-    auto root = reader.root(doc);
-    spec.name = root.string("name");
-    root.note("description");
-    {
-      auto m = root.object("mass");
-      m.note("source");
-      spec.mass_kg = m.number("mass_kg", Reader::positive());
-      spec.gravity_m_s2 = m.number("gravity_m_s2", Reader::between(1, 30), 9.80665);
-    }
-    const std::size_t errors_before_inertia = errors.size();
-    {
-      auto i = root.object("inertia");
-      i.note("source");
-      spec.ixx_kg_m2 = i.number("ixx_kg_m2", Reader::positive());
-      spec.iyy_kg_m2 = i.number("iyy_kg_m2", Reader::positive());
-      spec.izz_kg_m2 = i.number("izz_kg_m2", Reader::positive());
-      spec.ixz_kg_m2 = i.number("ixz_kg_m2", Reader::any());
-    }
-    inertia_ok = root.valid() && errors.size() == errors_before_inertia;
-    const std::size_t errors_before_mr = errors.size();
-    {
-      auto o = root.object("main_rotor");
-      read_rotor_common(o, mr, true);
-      mr.shaft_tilt_deg = o.number("shaft_tilt_forward_deg", Reader::between(-15, 15));
-      const std::string rot =
-          o.string("rotation", {"anticlockwise_from_above", "clockwise_from_above"});
-      mr.rotation_sign = rot == "clockwise_from_above" ? -1.0 : 1.0;
-      mr.rates_in_shaft_axes =
-          o.string("rate_coupling_in_shaft_axes", {"yes", "no"}, std::string("yes")) == "yes";
-      mr.shaft_rate_in_blade_velocity =
-          o.string("shaft_rate_in_blade_velocity", {"yes", "no"}, std::string("yes")) == "yes";
-    }
-    mr_ok = root.valid() && errors.size() == errors_before_mr;
-    const std::size_t errors_before_tr = errors.size();
-    {
-      auto o = root.object("tail_rotor");
-      read_rotor_common(o, tr, false);
-      const std::string side = o.string("thrust_direction", {"right", "left"});
-      const std::string top = o.string("top_blade_moves", {"aft", "forward"});
-      tr.cant_deg = o.number("cant_deg", Reader::between(-45, 45));
-      tr.thrust_side = side == "left" ? -1.0 : 1.0;
-      tr.rotation_sign = tr.thrust_side * (top == "forward" ? -1.0 : 1.0);
-    }
-    tr_ok = root.valid() && errors.size() == errors_before_tr;
-    {
-      auto o = root.object("inflow");
-      o.note("source");
-      spec.inflow_model = o.string("model", {"pitt_peters", "uniform_dynamic"}) == "uniform_dynamic"
-                              ? InflowModel::uniform_dynamic
-                              : InflowModel::pitt_peters;
-    }
-    {
-      auto f = root.object("fuselage");
-      f.note("source");
-      fus.reference_speed_m_s = f.number("reference_speed_m_s", Reader::positive());
-      fus.reference_density_kg_m3 = f.number("reference_density_kg_m3", Reader::positive());
-      fus.fit_range_deg = f.number("fit_range_deg", Reader::between(1, 60));
-      fus.blend_width_deg = f.number("blend_width_deg", Reader::between(1, 60));
-      fus.x_force_n = f.numbers("x_force_n", 4, 4);
-      fus.y_force_n = f.numbers("y_force_n", 4, 4);
-      fus.z_force_n = f.numbers("z_force_n", 4, 4);
-      fus.roll_moment_n_m = f.numbers("roll_moment_n_m", 4, 4);
-      fus.pitch_moment_n_m = f.numbers("pitch_moment_n_m", 4, 4);
-      fus.yaw_moment_n_m = f.numbers("yaw_moment_n_m", 4, 4);
-      {
-        auto c = f.object("crossflow");
-        c.note("source");
-        fus.plan_area_m2 = c.number("plan_area_m2", Reader::positive());
-        fus.side_area_m2 = c.number("side_area_m2", Reader::positive());
-        fus.crossflow_drag_coefficient = c.number("drag_coefficient", Reader::between(0.1, 3));
-      }
-      auto s = f.object("segments");
-      s.note("source");
-      const std::array<const char*, 3> names{"cabin", "cowlings", "tail_boom"};
-      const std::array<const char*, 6> share_keys{"x", "y", "z", "l", "m", "n"};
-      const std::size_t errors_before_segments = errors.size();
-      for (std::size_t k = 0; k < 3; ++k) {
-        auto o = s.object(names[k]);
-        seg[k].reference_point_m = read_point(o, "reference_point_m");
-        auto sh = o.object("share");
-        for (std::size_t c = 0; c < 6; ++c)
-          seg[k].share[c] = sh.number(share_keys[c], Reader::between(0, 1));
-      }
-      if (s.valid() && errors.size() == errors_before_segments) {
-        for (std::size_t c = 0; c < 6; ++c) {
-          const double sum = seg[0].share[c] + seg[1].share[c] + seg[2].share[c];
-          if (std::abs(sum - 1.0) > 1e-9)
-            reader.error(s.path(std::string("*.share.") + share_keys[c]), sum,
-                         "shares of the three segments must sum to 1");
-        }
-      }
-    }
-    {
-      auto o = root.object("horizontal_tail");
-      o.note("source");
-      ht.area_m2 = o.number("area_m2", Reader::positive());
-      ht.reference_point_m = read_point(o, "reference_point_m");
-      ht.incidence_deg = o.number("incidence_deg", Reader::between(-20, 20));
-      ht.airfoil = read_airfoil(o.object("airfoil"));
-    }
-    {
-      auto o = root.object("vertical_fin");
-      o.note("source");
-      vf.area_m2 = o.number("area_m2", Reader::positive());
-      vf.reference_point_m = read_point(o, "reference_point_m");
-      vf.incidence_deg = o.number("incidence_deg", Reader::between(-20, 20));
-      vf.side = o.string("side_force_direction", {"right", "left"}) == "left" ? -1.0 : 1.0;
-      vf.airfoil = read_airfoil(o.object("airfoil"));
-    }
-    {
-      auto o = root.object("controls");
-      o.note("source");
-      const std::array<const char*, 4> keys{"theta0_deg", "theta1s_deg", "theta1c_deg",
-                                            "theta0_tr_deg"};
-      for (std::size_t k = 0; k < 4; ++k) {
-        const auto lim = o.numbers(keys[k], 2, 2, Reader::between(-60, 60));
-        if (lim.size() == 2) {
-          if (!(lim[0] < lim[1]))
-            reader.error(o.path(keys[k]),
-                         "[" + format_value(lim[0]) + ", " + format_value(lim[1]) + "]",
-                         "upper limit must exceed the lower limit");
-          spec.control_min_deg[k] = lim[0];
-          spec.control_max_deg[k] = lim[1];
-        }
-      }
-    }
-    if (root.has("drag_items")) {
-      // Named flat-plate drag areas at points (rotor hub, landing gear), each with its source.
-      auto o = root.object("drag_items");
-      for (const std::string& key : o.keys()) {
-        if (key == "notes") {  // free documentation text
-          (void)o.note("notes");
-          continue;
-        }
-        auto item = o.object(key);
-        item.note("source");
-        DragItem d;
-        d.name = key;
-        d.area = item.number("area_m2", Reader::between(0.0, 100.0));
-        d.point_B = read_point(item, "point_m");
-        spec.drag_items.push_back(d);
-      }
-    }
-    if (root.has("power_losses")) {
-      auto o = root.object("power_losses");
-      o.note("source");
-      spec.power_losses.transmission_efficiency =
-          o.number("transmission_efficiency", Reader::between(0.5, 1.0));
-      spec.power_losses.accessory_power =
-          1000.0 * o.number("accessory_power_kw", Reader::between(0.0, 1000.0));
-    }
-    if (root.has("interference")) {
-      auto o = root.object("interference");
-      const std::string m =
-          o.string("model", {"paper", "helisim", "immersed"}, std::string("paper"));
-      spec.interference.model = m == "helisim"    ? InterferenceModel::helisim
-                                : m == "immersed" ? InterferenceModel::immersed
-                                                  : InterferenceModel::paper;
-      spec.interference.helisim_downwash_ratio =
-          o.number("helisim_downwash_ratio", Reader::between(0.01, 3.0), 1.5);
-      spec.interference.transport_delay =
-          o.string("transport_delay", {"off", "convection"}, std::string("off")) == "convection";
-    }
-    {
-      auto o = root.object("wake");
-      o.note("source");
-      const std::array<std::pair<const char*, Component>, 5> comps{
-          {{"horizontal_tail", Component::horizontal_tail},
-           {"vertical_fin", Component::vertical_fin},
-           {"tail_rotor", Component::tail_rotor},
-           {"tail_boom", Component::tail_boom},
-           {"cowlings", Component::cowlings}}};
-      auto a = o.object("affected");
-      for (const auto& [key, id] : comps) {
-        const std::string v = a.string(key, {"yes", "no"});
-        spec.wake_affected[static_cast<std::size_t>(id)] = v == "yes";
-      }
-      const std::string cabin = a.string("cabin", {"yes", "no"}, std::string("no"));
-      if (cabin == "yes")
-        reader.error(a.path("cabin"), "\"yes\"",
-                     "wake interference on the cabin is not modelled (the paper treats it as "
-                     "shadowed); use \"no\"");
-      spec.wake_options.steps = o.integer("steps", 1, kMaxWakeSteps, kDefaultWakeSteps);
-      spec.wake_options.extent_over_radius =
-          o.number("extent_over_radius", Reader::between(0.1, 5.0), 1.0);
-      spec.wake_options.contraction = o.string("contraction", {"continuity", "paper_eq2"},
-                                               std::string("continuity")) == "paper_eq2"
-                                          ? WakeContraction::paper_eq2
-                                          : WakeContraction::continuity;
-      spec.wake_options.k_argument =
-          o.string("k_argument", {"depth", "arc_length"}, std::string("depth")) == "arc_length"
-              ? WakeKArgument::arc_length
-              : WakeKArgument::depth;
-      wk.mesh_max_edge_m = o.number("mesh_max_edge_m", Reader::between(0.01, 10.0));
-      {
-        auto d = o.object("tail_rotor_disc");
-        // Alternatives: the chord integral, a strip mesh, or a polar mesh.
-        const int given = (d.has("chords") ? 1 : 0) + (d.has("strips") ? 1 : 0) +
-                          (d.has("segments") || d.has("rings") ? 1 : 0);
-        if (given > 1) {
-          reader.error(o.path("tail_rotor_disc"), "",
-                       "give one of chords, strips, or segments and rings (they are alternatives)");
-          (void)d.keys();  // one error for the conflict, not "unknown key" for the losers
-        }
-        if (d.has("chords")) {
-          wk.disc_chords = d.integer("chords", 2, 2000);
-        } else if (d.has("strips")) {
-          wk.disc_strips = d.integer("strips", 2, 2000);
-        } else {
-          wk.disc_segments = d.integer("segments", 8, 720);
-          wk.disc_rings = d.integer("rings", 1, 64);
-        }
-      }
-      auto surf = o.object("surfaces");
-      const std::array<std::pair<const char*, int>, 4> keys{
-          {{"horizontal_tail", 0}, {"vertical_fin", 1}, {"tail_boom", 3}, {"cowlings", 4}}};
-      for (const auto& [key, t] : keys) {
-        auto m = surf.object(key);
-        wk.outline_path[static_cast<std::size_t>(t)] = m.path("outline_m");
-        for (const auto& p : m.points("outline_m", 3, 64))
-          wk.outlines[static_cast<std::size_t>(t)].push_back(Vec3(p[0], p[1], p[2]));
-        if (m.has("divisions")) {
-          const auto d = m.numbers("divisions", 2, 2, Reader::between(1, 10000));
-          // Out-of-range entries are reported by numbers() and must not reach the int casts
-          // (2^31 divisions was a fuzz finding: undefined behaviour in the conversion).
-          const bool in_range =
-              d.size() == 2 && d[0] >= 1 && d[0] <= 10000 && d[1] >= 1 && d[1] <= 10000;
-          if (in_range) {
-            if (d[0] != std::floor(d[0]) || d[1] != std::floor(d[1]))
-              reader.error(m.path("divisions"),
-                           "[" + format_value(d[0]) + ", " + format_value(d[1]) + "]",
-                           "must be two whole numbers");
-            else if (wk.outlines[static_cast<std::size_t>(t)].size() != 4)
-              reader.error(m.path("divisions"), "",
-                           "needs an outline of exactly 4 points (a quadrilateral)");
-            wk.divisions[static_cast<std::size_t>(t)] = {static_cast<int>(d[0]),
-                                                         static_cast<int>(d[1])};
-          }
-        }
-      }
-    }
-  }  // every object view has reported its unknown keys here
+namespace {
 
-  // Cross-field rules, for every section that is otherwise valid (reported with the other errors).
+// ---- the case file's groups, one reader each (read_case_document calls them in file order) ----
+
+/// mass: mass and gravity.
+void read_mass(Reader::Object& root, CaseSpec& spec) {
+  auto m = root.object("mass");
+  m.note("source");
+  spec.mass_kg = m.number("mass_kg", Reader::positive());
+  spec.gravity_m_s2 = m.number("gravity_m_s2", Reader::between(1, 30), 9.80665);
+}
+
+/// inertia: the tensor about the cg, body axes.
+void read_inertia(Reader::Object& root, CaseSpec& spec) {
+  auto i = root.object("inertia");
+  i.note("source");
+  spec.ixx_kg_m2 = i.number("ixx_kg_m2", Reader::positive());
+  spec.iyy_kg_m2 = i.number("iyy_kg_m2", Reader::positive());
+  spec.izz_kg_m2 = i.number("izz_kg_m2", Reader::positive());
+  spec.ixz_kg_m2 = i.number("ixz_kg_m2", Reader::any());
+}
+
+/// main_rotor: the common rotor data, the shaft and the rate-coupling options.
+void read_main_rotor(Reader::Object& root, RotorSpec& mr) {
+  auto o = root.object("main_rotor");
+  read_rotor_common(o, mr, true);
+  mr.shaft_tilt_deg = o.number("shaft_tilt_forward_deg", Reader::between(-15, 15));
+  const std::string rot =
+      o.string("rotation", {"anticlockwise_from_above", "clockwise_from_above"});
+  mr.rotation_sign = rot == "clockwise_from_above" ? -1.0 : 1.0;
+  mr.rates_in_shaft_axes =
+      o.string("rate_coupling_in_shaft_axes", {"yes", "no"}, std::string("yes")) == "yes";
+  mr.shaft_rate_in_blade_velocity =
+      o.string("shaft_rate_in_blade_velocity", {"yes", "no"}, std::string("yes")) == "yes";
+}
+
+/// tail_rotor: the common rotor data, the thrust direction and rotation.
+void read_tail_rotor(Reader::Object& root, RotorSpec& tr) {
+  auto o = root.object("tail_rotor");
+  read_rotor_common(o, tr, false);
+  const std::string side = o.string("thrust_direction", {"right", "left"});
+  const std::string top = o.string("top_blade_moves", {"aft", "forward"});
+  tr.cant_deg = o.number("cant_deg", Reader::between(-45, 45));
+  tr.thrust_side = side == "left" ? -1.0 : 1.0;
+  tr.rotation_sign = tr.thrust_side * (top == "forward" ? -1.0 : 1.0);
+}
+
+/// inflow: the dynamic inflow model.
+void read_inflow(Reader::Object& root, CaseSpec& spec) {
+  auto o = root.object("inflow");
+  o.note("source");
+  spec.inflow_model = o.string("model", {"pitt_peters", "uniform_dynamic"}) == "uniform_dynamic"
+                          ? InflowModel::uniform_dynamic
+                          : InflowModel::pitt_peters;
+}
+
+/// fuselage: the whole-body fits, the cross-flow drag and the three segments (shares sum to 1).
+void read_fuselage(Reader& reader, const std::vector<std::string>& errors, Reader::Object& root,
+                   FuselageSpec& fus) {
+  auto& seg = fus.segments;
+  auto f = root.object("fuselage");
+  f.note("source");
+  fus.reference_speed_m_s = f.number("reference_speed_m_s", Reader::positive());
+  fus.reference_density_kg_m3 = f.number("reference_density_kg_m3", Reader::positive());
+  fus.fit_range_deg = f.number("fit_range_deg", Reader::between(1, 60));
+  fus.blend_width_deg = f.number("blend_width_deg", Reader::between(1, 60));
+  fus.x_force_n = f.numbers("x_force_n", 4, 4);
+  fus.y_force_n = f.numbers("y_force_n", 4, 4);
+  fus.z_force_n = f.numbers("z_force_n", 4, 4);
+  fus.roll_moment_n_m = f.numbers("roll_moment_n_m", 4, 4);
+  fus.pitch_moment_n_m = f.numbers("pitch_moment_n_m", 4, 4);
+  fus.yaw_moment_n_m = f.numbers("yaw_moment_n_m", 4, 4);
+  {
+    auto c = f.object("crossflow");
+    c.note("source");
+    fus.plan_area_m2 = c.number("plan_area_m2", Reader::positive());
+    fus.side_area_m2 = c.number("side_area_m2", Reader::positive());
+    fus.crossflow_drag_coefficient = c.number("drag_coefficient", Reader::between(0.1, 3));
+  }
+  auto s = f.object("segments");
+  s.note("source");
+  const std::array<const char*, 3> names{"cabin", "cowlings", "tail_boom"};
+  const std::array<const char*, 6> share_keys{"x", "y", "z", "l", "m", "n"};
+  const std::size_t errors_before_segments = errors.size();
+  for (std::size_t k = 0; k < 3; ++k) {
+    auto o = s.object(names[k]);
+    seg[k].reference_point_m = read_point(o, "reference_point_m");
+    auto sh = o.object("share");
+    for (std::size_t c = 0; c < 6; ++c)
+      seg[k].share[c] = sh.number(share_keys[c], Reader::between(0, 1));
+  }
+  if (s.valid() && errors.size() == errors_before_segments) {
+    for (std::size_t c = 0; c < 6; ++c) {
+      const double sum = seg[0].share[c] + seg[1].share[c] + seg[2].share[c];
+      if (std::abs(sum - 1.0) > 1e-9)
+        reader.error(s.path(std::string("*.share.") + share_keys[c]), sum,
+                     "shares of the three segments must sum to 1");
+    }
+  }
+}
+
+/// horizontal_tail.
+void read_horizontal_tail(Reader::Object& root, SurfaceSpec& ht) {
+  auto o = root.object("horizontal_tail");
+  o.note("source");
+  ht.area_m2 = o.number("area_m2", Reader::positive());
+  ht.reference_point_m = read_point(o, "reference_point_m");
+  ht.incidence_deg = o.number("incidence_deg", Reader::between(-20, 20));
+  ht.airfoil = read_airfoil(o.object("airfoil"));
+}
+
+/// vertical_fin.
+void read_vertical_fin(Reader::Object& root, SurfaceSpec& vf) {
+  auto o = root.object("vertical_fin");
+  o.note("source");
+  vf.area_m2 = o.number("area_m2", Reader::positive());
+  vf.reference_point_m = read_point(o, "reference_point_m");
+  vf.incidence_deg = o.number("incidence_deg", Reader::between(-20, 20));
+  vf.side = o.string("side_force_direction", {"right", "left"}) == "left" ? -1.0 : 1.0;
+  vf.airfoil = read_airfoil(o.object("airfoil"));
+}
+
+/// controls: the limits of the four controls (deg), lower below upper.
+void read_controls(Reader& reader, Reader::Object& root, CaseSpec& spec) {
+  auto o = root.object("controls");
+  o.note("source");
+  const std::array<const char*, 4> keys{"theta0_deg", "theta1s_deg", "theta1c_deg",
+                                        "theta0_tr_deg"};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto lim = o.numbers(keys[k], 2, 2, Reader::between(-60, 60));
+    if (lim.size() == 2) {
+      if (!(lim[0] < lim[1]))
+        reader.error(o.path(keys[k]),
+                     "[" + format_value(lim[0]) + ", " + format_value(lim[1]) + "]",
+                     "upper limit must exceed the lower limit");
+      spec.control_min_deg[k] = lim[0];
+      spec.control_max_deg[k] = lim[1];
+    }
+  }
+}
+
+/// drag_items (optional): named flat-plate drag areas at points.
+void read_drag_items(Reader::Object& root, CaseSpec& spec) {
+  if (!root.has("drag_items")) return;
+  // Named flat-plate drag areas at points (rotor hub, landing gear), each with its source.
+  auto o = root.object("drag_items");
+  for (const std::string& key : o.keys()) {
+    if (key == "notes") {  // free documentation text
+      (void)o.note("notes");
+      continue;
+    }
+    auto item = o.object(key);
+    item.note("source");
+    DragItem d;
+    d.name = key;
+    d.area = item.number("area_m2", Reader::between(0.0, 100.0));
+    d.point_B = read_point(item, "point_m");
+    spec.drag_items.push_back(d);
+  }
+}
+
+/// power_losses (optional): transmission efficiency and accessory power.
+void read_power_losses(Reader::Object& root, CaseSpec& spec) {
+  if (!root.has("power_losses")) return;
+  auto o = root.object("power_losses");
+  o.note("source");
+  spec.power_losses.transmission_efficiency =
+      o.number("transmission_efficiency", Reader::between(0.5, 1.0));
+  spec.power_losses.accessory_power =
+      1000.0 * o.number("accessory_power_kw", Reader::between(0.0, 1000.0));
+}
+
+/// interference (optional): the interference model and the transport delay.
+void read_interference(Reader::Object& root, CaseSpec& spec) {
+  if (!root.has("interference")) return;
+  auto o = root.object("interference");
+  const std::string m = o.string("model", {"paper", "helisim", "immersed"}, std::string("paper"));
+  spec.interference.model = m == "helisim"    ? InterferenceModel::helisim
+                            : m == "immersed" ? InterferenceModel::immersed
+                                              : InterferenceModel::paper;
+  spec.interference.helisim_downwash_ratio =
+      o.number("helisim_downwash_ratio", Reader::between(0.01, 3.0), 1.5);
+  spec.interference.transport_delay =
+      o.string("transport_delay", {"off", "convection"}, std::string("off")) == "convection";
+}
+
+/// wake: the affected components, the wake options, the tail-rotor disc and the surface meshes.
+void read_wake(Reader& reader, Reader::Object& root, CaseSpec& spec) {
+  WakeSpec& wk = spec.wake;
+  auto o = root.object("wake");
+  o.note("source");
+  const std::array<std::pair<const char*, Component>, 5> comps{
+      {{"horizontal_tail", Component::horizontal_tail},
+       {"vertical_fin", Component::vertical_fin},
+       {"tail_rotor", Component::tail_rotor},
+       {"tail_boom", Component::tail_boom},
+       {"cowlings", Component::cowlings}}};
+  auto a = o.object("affected");
+  for (const auto& [key, id] : comps) {
+    const std::string v = a.string(key, {"yes", "no"});
+    spec.wake_affected[static_cast<std::size_t>(id)] = v == "yes";
+  }
+  const std::string cabin = a.string("cabin", {"yes", "no"}, std::string("no"));
+  if (cabin == "yes")
+    reader.error(a.path("cabin"), "\"yes\"",
+                 "wake interference on the cabin is not modelled (the paper treats it as "
+                 "shadowed); use \"no\"");
+  spec.wake_options.steps = o.integer("steps", 1, kMaxWakeSteps, kDefaultWakeSteps);
+  spec.wake_options.extent_over_radius =
+      o.number("extent_over_radius", Reader::between(0.1, 5.0), 1.0);
+  spec.wake_options.contraction =
+      o.string("contraction", {"continuity", "paper_eq2"}, std::string("continuity")) == "paper_eq2"
+          ? WakeContraction::paper_eq2
+          : WakeContraction::continuity;
+  spec.wake_options.k_argument =
+      o.string("k_argument", {"depth", "arc_length"}, std::string("depth")) == "arc_length"
+          ? WakeKArgument::arc_length
+          : WakeKArgument::depth;
+  wk.mesh_max_edge_m = o.number("mesh_max_edge_m", Reader::between(0.01, 10.0));
+  {
+    auto d = o.object("tail_rotor_disc");
+    // Alternatives: the chord integral, a strip mesh, or a polar mesh.
+    const int given = (d.has("chords") ? 1 : 0) + (d.has("strips") ? 1 : 0) +
+                      (d.has("segments") || d.has("rings") ? 1 : 0);
+    if (given > 1) {
+      reader.error(o.path("tail_rotor_disc"), "",
+                   "give one of chords, strips, or segments and rings (they are alternatives)");
+      (void)d.keys();  // one error for the conflict, not "unknown key" for the losers
+    }
+    if (d.has("chords")) {
+      wk.disc_chords = d.integer("chords", 2, 2000);
+    } else if (d.has("strips")) {
+      wk.disc_strips = d.integer("strips", 2, 2000);
+    } else {
+      wk.disc_segments = d.integer("segments", 8, 720);
+      wk.disc_rings = d.integer("rings", 1, 64);
+    }
+  }
+  auto surf = o.object("surfaces");
+  const std::array<std::pair<const char*, int>, 4> keys{
+      {{"horizontal_tail", 0}, {"vertical_fin", 1}, {"tail_boom", 3}, {"cowlings", 4}}};
+  for (const auto& [key, t] : keys) {
+    auto m = surf.object(key);
+    wk.outline_path[static_cast<std::size_t>(t)] = m.path("outline_m");
+    for (const auto& p : m.points("outline_m", 3, 64))
+      wk.outlines[static_cast<std::size_t>(t)].push_back(Vec3(p[0], p[1], p[2]));
+    if (m.has("divisions")) {
+      const auto d = m.numbers("divisions", 2, 2, Reader::between(1, 10000));
+      // Out-of-range entries are reported by numbers() and must not reach the int casts
+      // (2^31 divisions was a fuzz finding: undefined behaviour in the conversion).
+      const bool in_range =
+          d.size() == 2 && d[0] >= 1 && d[0] <= 10000 && d[1] >= 1 && d[1] <= 10000;
+      if (in_range) {
+        if (d[0] != std::floor(d[0]) || d[1] != std::floor(d[1]))
+          reader.error(m.path("divisions"),
+                       "[" + format_value(d[0]) + ", " + format_value(d[1]) + "]",
+                       "must be two whole numbers");
+        else if (wk.outlines[static_cast<std::size_t>(t)].size() != 4)
+          reader.error(m.path("divisions"), "",
+                       "needs an outline of exactly 4 points (a quadrilateral)");
+        wk.divisions[static_cast<std::size_t>(t)] = {static_cast<int>(d[0]),
+                                                     static_cast<int>(d[1])};
+      }
+    }
+  }
+}
+
+/// The cross-field rules, for every section that is otherwise valid (reported with the other
+/// errors): root cut-outs inside the lifting span, a physical inertia tensor.
+void check_cross_fields(Reader& reader, const CaseSpec& spec, bool inertia_ok, bool mr_ok,
+                        bool tr_ok) {
+  const RotorSpec &mr = spec.main_rotor, &tr = spec.tail_rotor;
   if (mr_ok && !(mr.root_cutout < mr.tip_loss * mr.radius))
     reader.error("main_rotor.root_cutout_m", mr.root_cutout,
                  "must be below tip_loss_factor * radius_m");
@@ -430,6 +446,41 @@ CaseSpec read_case_document(const nlohmann::json& doc, const std::string& path) 
       reader.error("inertia", "",
                    "principal moments violate the triangle inequality (not a physical body)");
   }
+}
+
+}  // namespace
+
+CaseSpec read_case_document(const nlohmann::json& doc, const std::string& path) {
+  std::vector<std::string> errors;
+  JsonReader reader(path, errors);
+  CaseSpec spec;
+  spec.source_file = path;
+  bool inertia_ok = false, mr_ok = false, tr_ok = false;  // sections free of errors
+  {
+    auto root = reader.root(doc);
+    spec.name = root.string("name");
+    root.note("description");
+    read_mass(root, spec);
+    const std::size_t errors_before_inertia = errors.size();
+    read_inertia(root, spec);
+    inertia_ok = root.valid() && errors.size() == errors_before_inertia;
+    const std::size_t errors_before_mr = errors.size();
+    read_main_rotor(root, spec.main_rotor);
+    mr_ok = root.valid() && errors.size() == errors_before_mr;
+    const std::size_t errors_before_tr = errors.size();
+    read_tail_rotor(root, spec.tail_rotor);
+    tr_ok = root.valid() && errors.size() == errors_before_tr;
+    read_inflow(root, spec);
+    read_fuselage(reader, errors, root, spec.fuselage);
+    read_horizontal_tail(root, spec.horizontal_tail);
+    read_vertical_fin(root, spec.vertical_fin);
+    read_controls(reader, root, spec);
+    read_drag_items(root, spec);
+    read_power_losses(root, spec);
+    read_interference(root, spec);
+    read_wake(reader, root, spec);
+  }  // every object view has reported its unknown keys here
+  check_cross_fields(reader, spec, inertia_ok, mr_ok, tr_ok);
   if (!errors.empty()) throw InputError(errors);
   return spec;
 }
