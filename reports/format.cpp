@@ -12,7 +12,7 @@ namespace heliwake::reports {
 
 namespace {
 
-/// Appends the shortest round-trip text of a finite double, or of an integer (std::to_chars).
+/// Appends the text of an integer (std::to_chars); doubles go through format_number.
 template <class Number>
 void append_number(Number v, std::string& out) {
   char buf[64];
@@ -67,7 +67,7 @@ void dump_scalar(const Json& j, std::string& out) {
       if (v == 0.0 && std::signbit(v)) {
         out += "-0.0";  // "-0" would parse back as the integer 0 and lose the sign
       } else if (std::isfinite(v)) {
-        append_number(v, out);
+        out += format_number(v);  // the one number formatter (model::format_value)
       } else {
         out += '"';
         out += format_number(v);
