@@ -28,7 +28,10 @@ CLI::Validator integer_in(long long lo, long long hi) {
         // Whole-string decimal integer; no exponent, no fraction, no overflow.
         std::size_t used = 0;
         long long v = 0;
-        bool ok = !text.empty() && text.find_first_of(".eE") == std::string::npos;
+        // Digits with an optional leading '-': no '+', no spaces, no exponent or fraction.
+        const std::size_t digits_from = !text.empty() && text[0] == '-' ? 1 : 0;
+        bool ok = text.size() > digits_from &&
+                  text.find_first_not_of("0123456789", digits_from) == std::string::npos;
         if (ok) {
           try {
             v = std::stoll(text, &used, 10);

@@ -50,6 +50,12 @@ std::pair<int, int> parse_shard(const std::string& text) {
   try {
     std::size_t used_k = 0, used_n = 0;
     if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    // Two whole numbers, digits only: no sign, no spaces (std::stoi would take "+1" or " 1").
+    const auto digits = [](const std::string& t) {
+      return !t.empty() && t.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if (!digits(text.substr(0, slash)) || !digits(text.substr(slash + 1)))
+      throw std::invalid_argument("not digits");
     k = std::stoi(text.substr(0, slash), &used_k);
     n = std::stoi(text.substr(slash + 1), &used_n);
     if (used_k != slash || used_n != text.size() - slash - 1) throw std::invalid_argument("junk");

@@ -125,7 +125,8 @@ TEST(WakeLists, ConfigurationsAndTheirTrimCsvNames) {
 TEST(OptionChecks, IntegersAndNumbersWithTheirRuleInTheMessage) {
   const CLI::Validator jobs = integer_in(1, 256);
   for (const char* ok : {"1", "8", "256"}) EXPECT_EQ(jobs(std::string(ok)), "") << ok;
-  for (const char* bad : {"0", "-1", "257", "1.5", "1e3", "two", "", "8x", "99999999999999999999"})
+  for (const char* bad : {"0", "-1", "257", "1.5", "1e3", "two", "", "8x", "99999999999999999999",
+                          "+2", " 2", "2 ", "-", "0x10"})
     EXPECT_EQ(jobs(std::string(bad)), std::string(bad) + ": must be an integer in [1, 256]") << bad;
   const CLI::Validator tolerance = number_in(0.0, std::numeric_limits<double>::infinity());
   for (const char* ok : {"0", "1e-6", "12.5", "1e300"})

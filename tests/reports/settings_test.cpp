@@ -197,15 +197,13 @@ TEST(Shards, KOverNIsParsedStrictly) {
   EXPECT_EQ(parse_shard("2/3"), (std::pair<int, int>{2, 3}));
   EXPECT_EQ(parse_shard("1/1"), (std::pair<int, int>{1, 1}));
   EXPECT_EQ(parse_shard("12/12"), (std::pair<int, int>{12, 12}));
-  for (const char* bad :
-       {"abc", "2", "/3", "2/", "1/3x", "1//3", "1/3/3", "x/3", "1.5/3", "99999999999/3", ""})
+  for (const char* bad : {"abc", "2", "/3", "2/", "1/3x", "1//3", "1/3/3", "x/3", "1.5/3",
+                          "99999999999/3", "", "+1/3", "1/+3", " 1/3", "1/ 3", "-1/3"})
     EXPECT_EQ(error_of([&] { (void)parse_shard(bad); }),
               "--shard: '" + std::string(bad) + "' is not K/N (e.g. 2/3)")
         << bad;
   EXPECT_EQ(error_of([] { (void)parse_shard("0/3"); }), "--shard: K/N needs 1 <= K <= N (got 0/3)");
   EXPECT_EQ(error_of([] { (void)parse_shard("4/3"); }), "--shard: K/N needs 1 <= K <= N (got 4/3)");
-  EXPECT_EQ(error_of([] { (void)parse_shard("-1/3"); }),
-            "--shard: K/N needs 1 <= K <= N (got -1/3)");
 }
 
 }  // namespace heliwake::test::settings_unit
