@@ -180,6 +180,7 @@ void load_trim_points(JsonReader& reader, const nlohmann::json& doc, const Point
                       OperatingPoint& pt) {
   auto root = reader.root(doc);
   root.string("format", {"heliwake-trim"}, std::string("heliwake-trim"));
+  (void)root.integer("format_version", 1, 2, 1);  // absent in version 1
   root.string("case", {}, std::string());
   root.string("units", {}, std::string());
   const nlohmann::json& points = doc.at("points");

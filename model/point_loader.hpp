@@ -6,7 +6,8 @@
 //    rates `_deg_s` or `_rad_s`, velocities `_m_s`, positions `_m`, inflow ratios bare; missing
 //    states are zero;
 //  - trim.json of `heliwake trim` (a `points` array): each point's `state` and `controls` by
-//    bare name in SI units and radians, the activation from its `config`; one point is selected;
+//    bare name in SI units and radians, the activation from its `wake_activation` (version 2) or
+//    its `config` (version 1); one point is selected;
 //  - a study's linear_models/*.json (`format` "heliwake-linear-model"): its `trim_point`;
 //  - the document of `heliwake linearize` (`format` "heliwake-linearization"): its
 //    `operating_point`.

@@ -386,10 +386,13 @@ Json config_to_json(const ConfigResult& r, const StudySettings& settings, const 
 }
 
 ConfigResult config_from_json(const Json& j) {
-  if (j.at("format").get<std::string>() != kConfigFormat ||
-      j.at("format_version").get<int>() != kConfigFormatVersion)
+  if (j.at("format").get<std::string>() != kConfigFormat)
     throw std::invalid_argument("not a heliwake study config file (format " +
                                 j.at("format").dump() + ")");
+  if (const int v = j.at("format_version").get<int>(); v != kConfigFormatVersion)
+    throw std::invalid_argument("config format_version " + std::to_string(v) +
+                                ", this heliwake reads version " +
+                                std::to_string(kConfigFormatVersion) + ": recompute it");
   ConfigResult r;
   r.config = j.at("config").get<std::string>();
   for (const auto& p : j.at("points")) r.points.push_back(point_from(p));

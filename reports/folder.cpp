@@ -344,7 +344,11 @@ FolderSummary assemble_study(const fs::path& dir, const StudySettings& settings,
     if (j.at("case").at("sha256").get<std::string>() != info.sha256)
       throw std::invalid_argument(file.string() + ": computed from another case file (SHA-256 " +
                                   j.at("case").at("sha256").get<std::string>() + ")");
-    d.configs.push_back(config_from_json(j));
+    try {
+      d.configs.push_back(config_from_json(j));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(file.string() + ": " + e.what());
+    }
     if (d.configs.back().config != config)
       throw std::invalid_argument(file.string() + ": holds configuration '" +
                                   d.configs.back().config + "'");

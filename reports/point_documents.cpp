@@ -330,8 +330,9 @@ Json doublet_record(const analysis::DoubletResponse& d) {
     errors[std::string(model::kStateTable[static_cast<std::size_t>(d.outputs[k])].name)] =
         json_number(d.normalised_rms_error[static_cast<Eigen::Index>(k)]);
   j["time_s"] = number_list(d.t);
-  Json& linear = j["linear"];
-  Json& nonlinear = j["nonlinear"];
+  // Filled apart and then moved in: a reference into `j` would dangle when `j` grows (an
+  // ordered_json keeps its members in a vector).
+  Json linear = Json::object(), nonlinear = Json::object();
   for (std::size_t k = 0; k < d.outputs.size(); ++k) {
     const int s = d.outputs[k];
     const double f = analysis::display_factor(s);
@@ -339,6 +340,8 @@ Json doublet_record(const analysis::DoubletResponse& d) {
     nonlinear[display_column_name(s)] =
         history_column(d.nonlinear, static_cast<Eigen::Index>(k), f);
   }
+  j["linear"] = std::move(linear);
+  j["nonlinear"] = std::move(nonlinear);
   return j;
 }
 

@@ -19,6 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+/// 2: its configs/*.json hold the records of docs/formats.md §9 (config format_version 2).
+constexpr int kShardFormatVersion = 2;
 
 }  // namespace
 
@@ -26,7 +28,7 @@ Json shard_json(const StudySettings& settings, const CaseInfo& info, int k, int 
                 const std::vector<std::string>& configs) {
   Json j;
   j["format"] = "heliwake-study-shard";
-  j["format_version"] = 1;
+  j["format_version"] = kShardFormatVersion;
   j["shard"] = {{"index", k}, {"count", n}};
   j["configs"] = configs;
   j["case"] = {{"path", info.path}, {"name", info.name}, {"sha256", info.sha256}};
@@ -89,6 +91,11 @@ int merge_shards(const std::vector<fs::path>& shards, const fs::path& out, bool 
     }
     if (j.value("format", std::string()) != "heliwake-study-shard")
       throw std::invalid_argument(file.string() + ": not a heliwake shard (run study --shard K/N)");
+    if (const int v = j.value("format_version", 0); v != kShardFormatVersion)
+      throw std::invalid_argument(file.string() + ": shard format_version " + std::to_string(v) +
+                                  ", this heliwake merges version " +
+                                  std::to_string(kShardFormatVersion) +
+                                  " (the records of docs/formats.md §9): recompute the shard");
     const std::string text = dump_json(j.at("settings"));
     const std::string digest = j.at("case").at("sha256").get<std::string>();
     if (first.is_null()) {

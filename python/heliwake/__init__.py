@@ -332,7 +332,7 @@ TrimPoint.__repr__ = _trim_repr
 # --------------------------------------------------------------------------------------------
 # Linearization.
 
-def linearize(point, method="region", amplitudes=None):
+def linearize(point=None, method="region", amplitudes=None, *, trim_point=None):
     """Linearizes about a converged TrimPoint or an OperatingPoint: ``heliwake linearize`` (the
     full model without heading and position, 18 states, and the condensed 8-state model;
     derivative breakdown).
@@ -341,8 +341,13 @@ def linearize(point, method="region", amplitudes=None):
     trim's doublet responses: a TrimPoint only); ``amplitudes``: a file of amplitude overrides
     (docs/linearization.md), not with auto. Of an OperatingPoint the density and wind are frozen
     as at a trim; its Linearization has no trim_point, so to_json(), doublet() and chirp(),
-    which record or start from the trim, raise ValueError.
+    which record or start from the trim, raise ValueError. ``trim_point=`` is accepted as the
+    keyword of earlier versions.
     """
+    if trim_point is not None:  # the keyword of earlier versions
+        if point is not None:
+            raise ValueError("point, trim_point: give one of them")
+        point = trim_point
     if not isinstance(point, (TrimPoint, OperatingPoint)):
         raise ValueError(f"point: {point!r} is not a TrimPoint or an OperatingPoint")
     if method not in ("region", "central", "auto"):
@@ -434,7 +439,18 @@ def evaluate(case, state, controls, environment=None, wake="off"):
     u = _vector("controls", controls, CONTROL_NAMES)
     env = _environment(environment)
     act, _, _ = _wake(wake)
-    return json.loads(_core.evaluate(c._core, x, u, env, act))
+    return _non_finite(json.loads(_core.evaluate(c._core, x, u, env, act)))
+
+
+def _non_finite(value):
+    """JSON has no inf or NaN: the documents write them as "inf", "-inf", "nan"; as floats here."""
+    if isinstance(value, dict):
+        return {k: _non_finite(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_non_finite(v) for v in value]
+    if value in ("inf", "-inf", "nan"):
+        return float(value)
+    return value
 
 
 def _environment(environment):

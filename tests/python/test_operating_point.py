@@ -61,3 +61,14 @@ def test_an_off_trim_point_linearizes_and_what_needs_a_trim_says_so(case, trim40
         heliwake.linearize("40 kt")
     with pytest.raises(ValueError, match="state"):
         heliwake.operating_point(case, [0.0] * 3, trim40.controls)
+
+
+def test_the_earlier_keyword_and_non_finite_numbers(case, trim40):
+    a = heliwake.linearize(trim_point=trim40)
+    assert np.array_equal(a.reduced.A, heliwake.linearize(trim40).reduced.A)
+    with pytest.raises(ValueError, match="give one of them"):
+        heliwake.linearize(trim40, trim_point=trim40)
+    # The documents write inf and NaN as strings (JSON has neither); the module gives floats.
+    got = heliwake._non_finite({"a": "nan", "b": ["inf", 1.0, "-inf"], "c": "ht"})
+    assert np.isnan(got["a"]) and got["b"][0] == float("inf") and got["b"][2] == float("-inf")
+    assert got["c"] == "ht" and got["b"][1] == 1.0

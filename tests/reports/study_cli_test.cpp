@@ -339,6 +339,23 @@ TEST_F(StudyCli, WorkerProcessesAndShardsGiveTheSameBytes) {
             2)
       << out;
   EXPECT_NE(out.find("no shard holds configuration"), std::string::npos) << out;
+  // A shard of an older format (configs without the records of docs/formats.md §9) is refused
+  // before anything is written, naming its shard.json.
+  const fs::path old_shard = root / "shard_old";
+  fs::copy(root / "shard1", old_shard, fs::copy_options::recursive);
+  Json sj = Json::parse(read_text(old_shard / "shard.json"));
+  sj["format_version"] = 1;
+  std::ofstream(old_shard / "shard.json") << sj.dump();
+  EXPECT_EQ(run(binary() + " merge " + old_shard.string() + " " + (root / "shard2").string() + " " +
+                    (root / "shard3").string() + " --quiet --out " + (root / "old_merge").string(),
+                &out),
+            2)
+      << out;
+  EXPECT_NE(
+      out.find("shard_old/shard.json: shard format_version 1, this heliwake merges version 2"),
+      std::string::npos)
+      << out;
+  EXPECT_FALSE(fs::exists(root / "old_merge" / "study.json"));
 }
 
 TEST_F(StudyCli, SideslipStudyTrimsEveryPointAtItsSideslipAndRecordsIt) {
