@@ -10,7 +10,6 @@
 #include <fstream>
 #include <functional>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -71,9 +70,28 @@ struct Source {
   std::vector<std::string> includes;  ///< stems of the reports/ headers it includes
 };
 
+/// The stem X of a line `#include "reports/X.hpp"` (spaces allowed around '#' and 'include'), or
+/// "". No <regex>: GCC 12's -Wmaybe-uninitialized false positive inside std::regex breaks the
+/// -O1 ASan build (as noted in writers_test.cpp).
+std::string included_stem(const std::string& line) {
+  std::size_t i = line.find_first_not_of(" \t");
+  if (i == std::string::npos || line[i] != '#') return "";
+  i = line.find_first_not_of(" \t", i + 1);
+  if (i == std::string::npos || line.compare(i, 7, "include") != 0) return "";
+  i = line.find_first_not_of(" \t", i + 7);
+  const std::string prefix = "\"reports/";
+  if (i == std::string::npos || line.compare(i, prefix.size(), prefix) != 0) return "";
+  const std::size_t from = i + prefix.size(), end = line.find(".hpp\"", from);
+  if (end == std::string::npos || end == from) return "";
+  const std::string stem = line.substr(from, end - from);
+  return stem.find_first_not_of(
+             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") == std::string::npos
+             ? stem
+             : "";
+}
+
 std::vector<Source> sources() {
   const fs::path dir = fs::path(HELIWAKE_SOURCE_DIR) / "reports";
-  const std::regex include(R"(^\s*#\s*include\s*"reports/([A-Za-z0-9_]+)\.hpp")");
   std::vector<Source> out;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string ext = e.path().extension().string();
@@ -81,12 +99,20 @@ std::vector<Source> sources() {
     Source s{e.path().filename().string(), e.path().stem().string(), {}};
     std::ifstream in(e.path());
     std::string line;
-    std::smatch m;
     while (std::getline(in, line))
-      if (std::regex_search(line, m, include)) s.includes.push_back(m[1]);
+      if (const std::string stem = included_stem(line); !stem.empty()) s.includes.push_back(stem);
     out.push_back(std::move(s));
   }
   return out;
+}
+
+TEST(Layering, IncludeLinesAreRecognised) {
+  EXPECT_EQ(included_stem("#include \"reports/writers.hpp\""), "writers");
+  EXPECT_EQ(included_stem("  #  include \"reports/run_timing.hpp\"  // why"), "run_timing");
+  EXPECT_EQ(included_stem("#include \"model/state.hpp\""), "");
+  EXPECT_EQ(included_stem("#include <reports/writers.hpp>"), "");
+  EXPECT_EQ(included_stem("// #include \"reports/writers.hpp\""), "");
+  EXPECT_EQ(included_stem("#include \"reports/.hpp\""), "");
 }
 
 TEST(Layering, EveryReportsFileHasALayer) {
