@@ -29,43 +29,9 @@ double rel_err(const Eigen::MatrixXd& est, const Eigen::MatrixXd& ref) {
   return (est - ref).lpNorm<Eigen::Infinity>() / ref.lpNorm<Eigen::Infinity>();
 }
 
-const std::vector<int> kFast{1, 4, 5};  // interleaved on purpose
-const std::vector<int> kSlow{0, 2, 3, 6};
-
-/// 7 states (4 slow, 3 fast at kFast), 2 inputs, 3 outputs. Fast eigenvalues ~ -fast_rate,
-/// slow ones O(1).
-hl::LinearModel two_time_scale(double fast_rate) {
-  Rng rng(777);
-  const int n = 7;
-  hl::LinearModel m;
-  m.A = rng.matrix(n, n);
-  for (int i : kSlow) m.A(i, i) -= 1.5;
-  for (int i : kFast)
-    for (int j : kFast) m.A(i, j) = (i == j ? -fast_rate : 0.0) + 0.1 * fast_rate * rng();
-  for (int i : kFast)
-    for (int j : kSlow) m.A(i, j) *= fast_rate;  // fast states are driven hard by slow ones
-  m.B = rng.matrix(n, 2);
-  for (int i : kFast) m.B.row(i) *= fast_rate;
-  m.C = rng.matrix(3, n);
-  m.D = 0.1 * rng.matrix(3, 2);
-  m.x0 = rng.matrix(n, 1);
-  m.u0 = rng.matrix(2, 1);
-  std::vector<std::string> names, units;
-  for (int i = 0; i < n; ++i) {
-    names.push_back("x" + std::to_string(i));
-    units.push_back("m");
-  }
-  m.states = hl::state_layout(names, units);
-  m.inputs = hl::input_layout({"u0", "u1"}, {"rad", "rad"});
-  m.outputs = hl::state_layout({"y0", "y1", "y2"}, {"-", "-", "-"});
-  m.method = "region";
-  m.ladder_nodes = 4;
-  m.state_amplitudes = Eigen::VectorXd::LinSpaced(n, 0.1, 0.7);
-  m.input_amplitudes = Eigen::Vector2d(0.01, 0.02);
-  for (int i = 0; i < n; ++i) m.state_fits.push_back({0.1 + i, 0.01 * i, 0.02 * i});
-  m.input_fits = {{0.01, 0.5, 0.25}, {0.02, 0.125, 1.0 / 3.0}};
-  return m;
-}
+using heliwake::test::kFast;
+using heliwake::test::kSlow;
+using heliwake::test::two_time_scale;
 
 }  // namespace
 
